@@ -1,0 +1,71 @@
+"""Benchmarks: ``python -m sims.bench {compensator,setup-a}``.
+
+Each prints its figures in one run; none of them is a test (timings vary with the machine).
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import time
+from collections.abc import Callable
+
+
+def _per_call_us(fn: Callable[[int], object], n: int, repeats: int = 5) -> float:
+    """The best of ``repeats`` timings of ``fn(n)``, per iteration, in µs."""
+    best = math.inf
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        fn(n)
+        best = min(best, time.perf_counter() - t0)
+    return best / n * 1e6
+
+
+def bench_compensator(n_steps: int = 200_000) -> None:
+    """Print the cost of one algFC and one algFC2 step for one joint and for three."""
+    from sims.compensator import (
+        AlgFC,
+        AlgFC2,
+        CompensatorSettings,
+        FrictionLaw,
+        PiecewiseLinear,
+    )
+
+    for n_joints in (1, 3):
+        law = FrictionLaw(35.0, 25.0, PiecewiseLinear((-0.2, -0.05, 0.05, 0.2), (-8, -3, 3, 8)))
+        s = CompensatorSettings(
+            (1.2e6,) * n_joints,
+            (law,) * n_joints,
+            (20.0,) * n_joints,
+            (1.0,) * n_joints,
+            2 * math.pi * 15,
+            1e-3,
+        )
+        for name, comp in (
+            ("algFC ", AlgFC(s)),
+            ("algFC2", AlgFC2(s, s.alpha_per_s, (500.0,) * n_joints, 0.01, (0.01,) * n_joints)),
+        ):
+            comp.reset([0.0] * n_joints)
+            # a position that wanders through static and kinetic states
+            ps = [[2e-5 * math.sin(0.03 * k)] * n_joints for k in range(1000)]
+
+            def loop(n: int, comp=comp, ps=ps) -> None:
+                step = comp.step
+                for k in range(n):
+                    step(ps[k % 1000], k * 1e-3)
+
+            us = _per_call_us(loop, n_steps)
+            print(f"{name} step, {n_joints} joint(s): {us:.2f} µs")
+
+
+def main(argv: list[str] | None = None) -> None:
+    """Entry point of ``python -m sims.bench``."""
+    parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
+    parser.add_argument("what", choices=["compensator"])
+    args = parser.parse_args(argv)
+    if args.what == "compensator":
+        bench_compensator()
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,469 @@
+"""The elastoplastic friction compensators of the paper, independent of any simulator.
+
+This module imports the standard library only (no numpy in the step, no pybullet), so that it can be
+lifted onto a real controller as it is. Every compensator works on ``n`` independent joints: its
+parameters are per joint and ``step`` takes and returns one value per joint. Units are the joint's
+own: N and m for a prismatic joint (Setup A), N·m and rad for a revolute one (Setup B).
+
+Equations are numbered as in the paper (``../shared/paper``):
+
+- ``gsat`` is eq. (19); :class:`FrictionLaw` is eq. (1), with Φ sampled and linearly inter- and
+  extrapolated as in Sec. 2.3;
+- :class:`AlgFC` is listing (22) with line (22e) read as ``-F_n < f_m < F_p`` (the reading notes);
+- :class:`AlgFC2` is listing (23) with (23c)/(23e) read as a ramp of w clamped to [0, 1];
+- :data:`CASES` maps the names a user types (``NC``, ``PD``, ``algFC2`` …) to their construction.
+
+The per-joint loop is plain Python on floats on purpose: for one to three joints numpy's per-call
+overhead (about 1 µs a call, measured with ``python -m sims.bench compensator``) costs more than the
+arithmetic itself.
+"""
+
+from __future__ import annotations
+
+import math
+from bisect import bisect_right
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from itertools import pairwise
+
+__all__ = [
+    "CASES",
+    "AlgFC",
+    "AlgFC2",
+    "Compensator",
+    "CompensatorSettings",
+    "FrictionLaw",
+    "NoCompensation",
+    "PiecewiseLinear",
+    "Sec6Settings",
+    "build_compensator",
+    "gsat",
+]
+
+
+def gsat(lower: float, x: float, upper: float) -> float:
+    """Generalised saturation, eq. (19): ``x`` clipped to ``[lower, upper]``."""
+    if x > upper:
+        return upper
+    if x < lower:
+        return lower
+    return x
+
+
+def _require(name: str, value: float, ok: bool, allowed: str) -> None:
+    if not ok:
+        raise ValueError(f"{name} = {value!r} is not allowed: {name} must be {allowed}")
+
+
+def _finite(x: float) -> bool:
+    return isinstance(x, int | float) and math.isfinite(x)
+
+
+@dataclass(frozen=True)
+class PiecewiseLinear:
+    """Φ(v) of eq. (1): linear interpolation and extrapolation of sampled (v, force) pairs.
+
+    Parameters
+    ----------
+    velocity, force
+        The samples, velocities strictly increasing. Φ(0) = 0 is enforced by inserting the point
+        (0, 0) when it is missing; a sample at v = 0 with a non-zero force is an error.
+    """
+
+    velocity: tuple[float, ...]
+    force: tuple[float, ...]
+    _slopes: tuple[float, ...] = field(init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        v = [float(x) for x in self.velocity]
+        f = [float(x) for x in self.force]
+        if len(v) != len(f):
+            raise ValueError(
+                f"Φ velocity and force samples differ in length ({len(v)} vs {len(f)}): "
+                "they must pair up"
+            )
+        for name, arr in (("Φ velocity", v), ("Φ force", f)):
+            for x in arr:
+                _require(name, x, math.isfinite(x), "finite")
+        if any(b <= a for a, b in pairwise(v)):
+            raise ValueError(f"Φ velocity = {v} is not allowed: it must be strictly increasing")
+        if 0.0 in v:
+            i = v.index(0.0)
+            _require("Φ(0)", f[i], f[i] == 0.0, "0 (eq. 1 requires Φ(0) = 0)")
+        else:
+            i = bisect_right(v, 0.0)
+            v.insert(i, 0.0)
+            f.insert(i, 0.0)
+        slopes = [(f[i + 1] - f[i]) / (v[i + 1] - v[i]) for i in range(len(v) - 1)]
+        object.__setattr__(self, "velocity", tuple(v))
+        object.__setattr__(self, "force", tuple(f))
+        object.__setattr__(self, "_slopes", tuple(slopes))
+
+    @classmethod
+    def linear(cls, slope: float) -> PiecewiseLinear:
+        """Φ(v) = slope · v (a viscous term), as Setup A's almost straight Φ (Fig. 4a)."""
+        return cls((-1.0, 1.0), (-slope, slope))
+
+    @classmethod
+    def zero(cls) -> PiecewiseLinear:
+        """Φ ≡ 0."""
+        return cls((-1.0, 1.0), (0.0, 0.0))
+
+    def __call__(self, v: float) -> float:
+        vs = self.velocity
+        i = bisect_right(vs, v) - 1
+        # Outside the samples the end segments extrapolate (Sec. 2.3, "interpolation and
+        # extrapolation").
+        if i < 0:
+            i = 0
+        elif i >= len(self._slopes):
+            i = len(self._slopes) - 1
+        return self.force[i] + self._slopes[i] * (v - vs[i])
+
+
+@dataclass(frozen=True)
+class FrictionLaw:
+    """The rate-dependent friction law of eq. (1) for one joint: f ∈ gsgn(−F_n, v, F_p) + Φ(v).
+
+    Parameters
+    ----------
+    positive
+        F_p ≥ 0, the Coulomb level for positive velocity (N or N·m).
+    negative
+        F_n ≥ 0, the magnitude of the Coulomb level for negative velocity (N or N·m).
+    phi
+        Φ, continuous with Φ(0) = 0.
+    """
+
+    positive: float
+    negative: float
+    phi: PiecewiseLinear = field(default_factory=PiecewiseLinear.zero)
+
+    def __post_init__(self) -> None:
+        _require("F_p", self.positive, _finite(self.positive) and self.positive >= 0, "≥ 0")
+        _require("F_n", self.negative, _finite(self.negative) and self.negative >= 0, "≥ 0")
+
+    def kinetic(self, v: float) -> float:
+        """The friction force at a non-zero velocity v (at v = 0 it is the set [−F_n, F_p] + 0)."""
+        if v > 0:
+            return self.positive + self.phi(v)
+        if v < 0:
+            return -self.negative + self.phi(v)
+        return 0.0
+
+
+@dataclass(frozen=True)
+class CompensatorSettings:
+    """Parameters of algFC (22) for ``n`` joints; one entry per joint in every sequence.
+
+    Parameters
+    ----------
+    stiffness
+        K > 0, the compensator's elastic element (N/m or N·m/rad), Sec. 5.
+    friction
+        F_p, F_n and Φ per joint (eq. 1), identified as in Sec. 2.3.
+    alpha_per_s
+        α ≥ 0 (s⁻¹), the decay rate in the static state (eq. 9a).
+    dither_ratio
+        R_d ≥ 0, the dither amplitude relative to (F_p + F_n)/2 (22f).
+    dither_frequency_rad_per_s
+        Ω_d (rad/s), the dither's angular frequency (22f).
+    time_step_s
+        T > 0 (s), the sampling interval.
+    """
+
+    stiffness: tuple[float, ...]
+    friction: tuple[FrictionLaw, ...]
+    alpha_per_s: tuple[float, ...]
+    dither_ratio: tuple[float, ...]
+    dither_frequency_rad_per_s: float
+    time_step_s: float
+
+    def __post_init__(self) -> None:
+        n = len(self.stiffness)
+        for name in ("friction", "alpha_per_s", "dither_ratio"):
+            if len(getattr(self, name)) != n:
+                raise ValueError(
+                    f"{name} has {len(getattr(self, name))} entries but stiffness has {n}: "
+                    "one entry per joint is required"
+                )
+        for i in range(n):
+            k, a, r = self.stiffness[i], self.alpha_per_s[i], self.dither_ratio[i]
+            _require(f"K[{i}]", k, _finite(k) and k > 0, "> 0")
+            _require(f"alpha[{i}]", a, _finite(a) and a >= 0, "≥ 0")
+            _require(f"R_d[{i}]", r, _finite(r) and r >= 0, "≥ 0")
+        t = self.time_step_s
+        _require("T", t, _finite(t) and t > 0, "> 0 (s)")
+        w = self.dither_frequency_rad_per_s
+        _require("Omega_d", w, _finite(w), "finite (rad/s)")
+
+    @property
+    def n_joints(self) -> int:
+        """The number of joints."""
+        return len(self.stiffness)
+
+    def with_(self, **changes: object) -> CompensatorSettings:
+        """A copy with some fields replaced; scalars are broadcast to every joint."""
+        per_joint = {"stiffness", "friction", "alpha_per_s", "dither_ratio"}
+        fields = {k: getattr(self, k) for k in self.__dataclass_fields__}
+        for k, v in changes.items():
+            if k not in fields:
+                raise ValueError(f"unknown compensator setting {k!r}; allowed: {sorted(fields)}")
+            if k in per_joint and not isinstance(v, Sequence):
+                v = (v,) * self.n_joints
+            fields[k] = tuple(v) if k in per_joint else v
+        return CompensatorSettings(**fields)
+
+
+class NoCompensation:
+    """Case NC (Sec. 5): f = 0. It keeps the interface of :class:`AlgFC` so that logs look alike."""
+
+    def __init__(self, n_joints: int, time_step_s: float) -> None:
+        self.n_joints = n_joints
+        self.time_step_s = time_step_s
+        zeros = [0.0] * n_joints
+        self.f_m, self.f_d, self.f_phi = zeros, zeros, zeros
+        self.q = zeros
+        self.static = [False] * n_joints
+        self.alpha = zeros
+        self.w = zeros
+
+    def reset(self, p0: Sequence[float]) -> None:
+        """Start at encoder position ``p0``; nothing to remember."""
+        self.q = [float(x) for x in p0]
+
+    def step(self, p: Sequence[float], t: float) -> list[float]:
+        """Return f = 0 for every joint."""
+        return [0.0] * self.n_joints
+
+
+class AlgFC:
+    """algFC, listing (22), for ``n`` independent joints.
+
+    After each :meth:`step` the parts of the output are in ``f_m``, ``f_d``, ``f_phi`` (the Φ
+    term), ``static`` (the model is in its static state, -F_n < f_m < F_p), ``q`` and ``alpha``.
+    """
+
+    def __init__(self, settings: CompensatorSettings) -> None:
+        self.settings = settings
+        self.n_joints = settings.n_joints
+        self.time_step_s = settings.time_step_s
+        n = self.n_joints
+        self._k = list(settings.stiffness)
+        self._fp = [law.positive for law in settings.friction]
+        self._fn = [law.negative for law in settings.friction]
+        self._phi = [law.phi for law in settings.friction]
+        r = settings.dither_ratio
+        self._dither_amp = [r[i] * (self._fp[i] + self._fn[i]) / 2 for i in range(n)]
+        self._dither_off = [r[i] * (self._fp[i] - self._fn[i]) / 2 for i in range(n)]
+        self._omega = settings.dither_frequency_rad_per_s
+        self.alpha = list(settings.alpha_per_s)
+        self.reset([0.0] * n)
+
+    def reset(self, p0: Sequence[float]) -> None:
+        """Start with no elastic displacement: q = p0."""
+        self.q = [float(x) for x in p0]
+        n = self.n_joints
+        self.f_m = [0.0] * n
+        self.f_d = [0.0] * n
+        self.f_phi = [0.0] * n
+        self.static = [True] * n
+
+    def step(
+        self, p: Sequence[float], t: float, alpha: Sequence[float] | None = None
+    ) -> list[float]:
+        """One step of (22): encoder positions ``p`` at time ``t`` (s) → actuator forces f.
+
+        ``alpha`` overrides α for this step (algFC2 passes its on-line α).
+        """
+        if alpha is None:
+            alpha = self.alpha
+        else:
+            self.alpha = alpha
+        T = self.time_step_s
+        sin_wt = math.sin(self._omega * t)
+        out = []
+        for i in range(self.n_joints):
+            pk = p[i]
+            if not math.isfinite(pk):
+                raise ValueError(
+                    f"p[{i}] = {pk!r} is not allowed: the encoder position must be finite"
+                )
+            k = self._k[i]
+            q_prev = self.q[i]
+            fm_star = k * (pk - q_prev) / (1.0 + T * alpha[i])  # (22b)
+            fp, fn = self._fp[i], self._fn[i]
+            # (22c)-(22d): f_m = K(p_k - q_k) equals the gsat value exactly; it is taken from gsat
+            # rather than recomputed from q_k so that rounding cannot move it off ±F.
+            fm = gsat(-fn, fm_star, fp)
+            qk = pk - fm / k
+            static = -fn < fm < fp  # (22e), as in the reading notes
+            fd = self._dither_amp[i] * sin_wt + self._dither_off[i] if static else 0.0  # (22f/h)
+            fphi = self._phi[i]((qk - q_prev) / T)  # the Φ term of (22j)
+            self.q[i] = qk
+            self.f_m[i] = fm
+            self.f_d[i] = fd
+            self.f_phi[i] = fphi
+            self.static[i] = static
+            out.append(fm + fd + fphi)  # (22j)
+        return out
+
+
+class AlgFC2:
+    """algFC2, listing (23): algFC with α adjusted on line between α_N and α_H.
+
+    Parameters
+    ----------
+    settings
+        The algFC parameters; their ``alpha_per_s`` is ignored.
+    alpha_nominal_per_s, alpha_high_per_s
+        α_N and α_H (s⁻¹), per joint.
+    rate_w
+        R_W, the change of w per step (dimensionless, 0 < R_W ≤ 1).
+    velocity_threshold
+        V_W (m/s or rad/s), per joint: w rises while |Δp/T| > V_W and falls otherwise.
+    """
+
+    def __init__(
+        self,
+        settings: CompensatorSettings,
+        alpha_nominal_per_s: Sequence[float],
+        alpha_high_per_s: Sequence[float],
+        rate_w: float,
+        velocity_threshold: Sequence[float],
+    ) -> None:
+        n = settings.n_joints
+        for name, seq in (
+            ("alpha_N", alpha_nominal_per_s),
+            ("alpha_H", alpha_high_per_s),
+            ("V_W", velocity_threshold),
+        ):
+            if len(seq) != n:
+                raise ValueError(f"{name} has {len(seq)} entries; one per joint ({n}) is required")
+            for i, x in enumerate(seq):
+                _require(f"{name}[{i}]", x, _finite(x) and x >= 0, "≥ 0")
+        _require("R_W", rate_w, _finite(rate_w) and 0 < rate_w <= 1, "in (0, 1]")
+        self.inner = AlgFC(settings)
+        self.n_joints = n
+        self.time_step_s = settings.time_step_s
+        self._alpha_n = list(alpha_nominal_per_s)
+        self._alpha_h = list(alpha_high_per_s)
+        self._rate_w = rate_w
+        self._v_w = list(velocity_threshold)
+        self.reset([0.0] * n)
+
+    def reset(self, p0: Sequence[float]) -> None:
+        """Start at rest: q = p0, w = 0 (α = α_N)."""
+        self.inner.reset(p0)
+        self._p_prev = [float(x) for x in p0]
+        self.w = [0.0] * self.n_joints
+        self.alpha = list(self._alpha_n)
+
+    def step(self, p: Sequence[float], t: float) -> list[float]:
+        """One step of (23): update w and α from the encoder velocity, then run algFC."""
+        T = self.time_step_s
+        rw = self._rate_w
+        for i in range(self.n_joints):
+            if abs((p[i] - self._p_prev[i]) / T) > self._v_w[i]:  # (23b)
+                w = min(self.w[i] + rw, 1.0)  # (23c), read as in the notes
+            else:
+                w = max(self.w[i] - rw, 0.0)  # (23e), read as in the notes
+            self.w[i] = w
+            self.alpha[i] = (1.0 - w) * self._alpha_n[i] + w * self._alpha_h[i]  # (23g)
+            self._p_prev[i] = p[i]
+        return self.inner.step(p, t, self.alpha)  # (23h)
+
+    # The parts of the last output, as AlgFC exposes them.
+    q = property(lambda self: self.inner.q)
+    f_m = property(lambda self: self.inner.f_m)
+    f_d = property(lambda self: self.inner.f_d)
+    f_phi = property(lambda self: self.inner.f_phi)
+    static = property(lambda self: self.inner.static)
+
+
+Compensator = NoCompensation | AlgFC | AlgFC2
+
+
+@dataclass(frozen=True)
+class Sec6Settings:
+    """The parameters of Sec. 6.2 (on-line α), per joint where a sequence."""
+
+    alpha_nominal_per_s: tuple[float, ...]
+    alpha_high_per_s: tuple[float, ...]
+    rate_w: float
+    velocity_threshold: tuple[float, ...]
+    dither_ratio: tuple[float, ...]
+
+
+def _nc(s: CompensatorSettings, _: Sec6Settings | None) -> Compensator:
+    return NoCompensation(s.n_joints, s.time_step_s)
+
+
+def _c(s: CompensatorSettings, _: Sec6Settings | None) -> Compensator:
+    return AlgFC(s.with_(alpha_per_s=0.0, dither_ratio=0.0))
+
+
+def _cd(s: CompensatorSettings, _: Sec6Settings | None) -> Compensator:
+    return AlgFC(s.with_(alpha_per_s=0.0))
+
+
+def _p(s: CompensatorSettings, _: Sec6Settings | None) -> Compensator:
+    return AlgFC(s.with_(dither_ratio=0.0))
+
+
+def _pd(s: CompensatorSettings, _: Sec6Settings | None) -> Compensator:
+    return AlgFC(s)
+
+
+def _need6(case: str, s6: Sec6Settings | None) -> Sec6Settings:
+    if s6 is None:
+        raise ValueError(f"case {case!r} needs the Sec. 6 settings (alpha_N, alpha_H, R_W, V_W)")
+    return s6
+
+
+def _alpha_n(s: CompensatorSettings, s6: Sec6Settings | None) -> Compensator:
+    s6 = _need6("alpha_N", s6)
+    return AlgFC(s.with_(alpha_per_s=s6.alpha_nominal_per_s, dither_ratio=s6.dither_ratio))
+
+
+def _alpha_h(s: CompensatorSettings, s6: Sec6Settings | None) -> Compensator:
+    s6 = _need6("alpha_H", s6)
+    return AlgFC(s.with_(alpha_per_s=s6.alpha_high_per_s, dither_ratio=s6.dither_ratio))
+
+
+def _alg_fc2(s: CompensatorSettings, s6: Sec6Settings | None) -> Compensator:
+    s6 = _need6("algFC2", s6)
+    return AlgFC2(
+        s.with_(dither_ratio=s6.dither_ratio),
+        s6.alpha_nominal_per_s,
+        s6.alpha_high_per_s,
+        s6.rate_w,
+        s6.velocity_threshold,
+    )
+
+
+#: The cases of the paper, by the name a user types. Sec. 5: NC (no compensation), C (α = 0,
+#: R_d = 0, Mahvash & Okamura's compensator extended by Φ), CD (C with dither), P (α > 0,
+#: R_d = 0) and PD (α > 0 with dither, the proposed method). Sec. 6.2: alpha_N (α ≡ α_N),
+#: alpha_H (α ≡ α_H) and algFC2 (on-line α), each with Sec. 6's R_d.
+CASES: dict[str, Callable[[CompensatorSettings, Sec6Settings | None], Compensator]] = {
+    "NC": _nc,
+    "C": _c,
+    "CD": _cd,
+    "P": _p,
+    "PD": _pd,
+    "alpha_N": _alpha_n,
+    "alpha_H": _alpha_h,
+    "algFC2": _alg_fc2,
+}
+
+
+def build_compensator(
+    case: str, settings: CompensatorSettings, sec6: Sec6Settings | None = None
+) -> Compensator:
+    """The compensator of a named case (see :data:`CASES`)."""
+    try:
+        make = CASES[case]
+    except KeyError:
+        raise ValueError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}") from None
+    return make(settings, sec6)
