@@ -58,13 +58,56 @@ def bench_compensator(n_steps: int = 200_000) -> None:
             print(f"{name} step, {n_joints} joint(s): {us:.2f} µs")
 
 
+def bench_setup_a(config_path: str | None = None) -> None:
+    """Print the wall time of one Sec. 5.1 run on Setup A, its real-time factor, the ratio of the
+    closed loop to bare ``stepSimulation`` calls, and what writing the log adds."""
+    import tempfile
+
+    import pybullet as pb
+
+    from sims.config import load
+    from sims.experiment import experimenter_params, run, setup_a_params
+    from sims.log import write_log
+    from sims.setup_a import SetupA
+
+    config = load(config_path)
+    params = setup_a_params(config)
+    simulated_s = experimenter_params(config).session_s
+    t0 = time.perf_counter()
+    log = run("A", "PD", 0, config)
+    loop_s = time.perf_counter() - t0
+    with tempfile.TemporaryDirectory() as tmp:
+        t0 = time.perf_counter()
+        write_log(f"{tmp}/bench.mcap", log.config, log.time_s, log.topics)
+        log_s = time.perf_counter() - t0
+    n_steps = len(log.time_s) * params.physics_substeps
+    plant = SetupA(params)
+    step, cid = pb.stepSimulation, plant.client
+    t0 = time.perf_counter()
+    for _ in range(n_steps):
+        step(physicsClientId=cid)
+    bare_s = time.perf_counter() - t0
+    plant.close()
+    print(f"Setup A, case PD, {simulated_s:.1f} s simulated, {n_steps} physics steps")
+    print(
+        f"  closed-loop run:         {loop_s:6.2f} s wall "
+        f"(real-time factor {simulated_s / loop_s:.1f})"
+    )
+    print(f"  bare stepSimulation:     {bare_s:6.2f} s  -> loop/bare = {loop_s / bare_s:.2f}")
+    print(f"  writing the MCAP log:    {log_s:6.2f} s  (+{100 * log_s / loop_s:.0f} % of the run)")
+    print(f"  run + log:               {loop_s + log_s:6.2f} s")
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point of ``python -m sims.bench``."""
     parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
-    parser.add_argument("what", choices=["compensator"])
+    parser.add_argument("what", choices=["compensator", "setup-a"])
+    parser.add_argument("--config", default=None, help="config file (default: the workflow's)")
     args = parser.parse_args(argv)
     if args.what == "compensator":
         bench_compensator()
+    elif args.what == "setup-a":
+        bench_setup_a(args.config)
 
 
 if __name__ == "__main__":

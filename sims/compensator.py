@@ -268,6 +268,7 @@ class AlgFC:
         self.f_d = [0.0] * n
         self.f_phi = [0.0] * n
         self.static = [True] * n
+        self.w = [0.0] * n  # algFC2's blend; always 0 for algFC, kept so that logs look alike
 
     def step(
         self, p: Sequence[float], t: float, alpha: Sequence[float] | None = None

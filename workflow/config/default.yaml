@@ -1,2 +1,53 @@
-# Filled by the Setup A issue.
-{}
+# The full reproduction. Every number has its unit in its key and its source beside it; the
+# schema (workflow/schemas/config.schema.yaml) describes every key. "Chosen" marks a value that
+# the paper does not give, with the reason for it.
+
+seeds: [0]                    # one session per case: 30 cycles give the paper's n = 30 windows a direction
+cases: [NC, C, CD, P, PD]     # Sec. 5
+control_period_s: 0.001       # T, Sec. 5 ("T = 0.001 s")
+
+experiment:
+  n_cycles: 30                # Sec. 5.1: 30 cycles of square-wave-like motion
+  window_s: 1.5               # Sec. 5.1: peaks over constant 1.5 s intervals (one metronome beat)
+
+setup_a:
+  plant:
+    motor_rotor_inertia_kg_m2: 2.0e-5    # chosen: 200 W AC servo rotors are 0.14–0.26e-4 kg m² (issue #3); mid-range
+    screw_lead_m: 0.02                   # Sec. 2.1
+    encoder_counts_per_rev: 4000         # Sec. 2.1 (5 µm a count through the 20 mm lead)
+    end_effector_mass_kg: 2.0            # chosen: carriage 1.2 kg, nut and screw reflected 0.4 kg, sensor and grip 0.4 kg
+    belt_stiffness_n_per_m: 1.7e+6        # chosen: Fig. 3(a)'s "no count below 6 N" admits 1.2e6–2.4e6 N/m; geometric midpoint
+    belt_damping_ratio: 0.03             # chosen: rubber timing belts damp their mode by a few %
+    friction_positive_n: 35.0            # chosen: tens of N for a 200 W ball-screw stage (see README); F_p > F_n as Fig. 4(a)
+    friction_negative_n: 25.0            # chosen: as above, asymmetric by ±5 N about 30 N
+    viscous_friction_n_s_per_m: 50.0     # chosen: Φ(v) = c v, straight as Fig. 4(a); 15 N at the hand's 0.3 m/s peak speed
+    gravity_m_per_s2: 9.81               # standard gravity; with the masses it sets the incline that gives F_p ≠ F_n
+    physics_substeps: 4                  # chosen by the convergence check (README): 0.25 ms PyBullet steps
+  compensator:
+    stiffness_n_per_m: 1.2e+6             # K, Sec. 5.1
+    alpha_per_s: 20.0                    # α, Sec. 5.1
+    dither_ratio: 1.0                    # R_d, Sec. 5.1
+    dither_frequency_rad_per_s: 94.24777960769379  # Ω_d = 15 × 2π rad/s, Sec. 5.1
+    friction_source: truth               # F_p, F_n, Φ given to the compensator: the plant's true values
+  sec6:
+    alpha_nominal_per_s: 20.0            # α_N, Sec. 6.2
+    alpha_high_per_s: 500.0              # α_H, Sec. 6.2
+    rate_w: 0.01                         # R_W, Sec. 6.2
+    velocity_threshold_m_per_s: 0.01     # V_W, Sec. 6.2
+    dither_ratio: 0.5                    # R_d, Sec. 6.2
+  experiment:
+    stroke_m: 0.10                       # chosen: the markers' distance, a comfortable stroke for a seated experimenter
+
+hand:
+  metronome_hz: 0.667                    # Sec. 5.1
+  lead_in_s: 1.5                         # chosen: one beat interval of rest before the first beat; not analysed
+  movement_duration_s: 0.6               # chosen: a brisk point-to-point stroke, well inside the 1.5 s beat (square-wave-like)
+  movement_duration_cv: 0.1              # chosen: movement durations vary by ~10 % from stroke to stroke
+  asynchrony_mean_s: 0.0                 # chosen: the movement starts on the beat on average
+  asynchrony_sd_fraction: 0.03           # Repp 2005: asynchrony SD a few % of the inter-onset interval
+  endpoint_sd_m: 0.001                   # chosen: the marker is reached within about a millimetre
+  hand_mass_kg: 1.0                      # issue #3: about 1 kg of hand and forearm moves with the grip
+  stiffness_n_per_m: 500.0               # Mussa-Ivaldi 1985, Tsuji 1995: endpoint stiffness 100–1000 N/m
+  damping_n_s_per_m: 30.0                # Tsuji 1995: endpoint damping 5–50 N s/m
+  correction_gain_n_per_m_s: 1000.0      # chosen: B_h K_h / (m K_v) = 3 with m = 5 kg moving (sims/hand.py)
+  correction_leak_s: 0.1                 # chosen: past the plan, the extra push is released within a reaction time

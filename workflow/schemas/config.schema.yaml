@@ -1,3 +1,246 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
-description: Configuration of the reproduction.
+description: >
+  Configuration of the reproduction. Units are in the key names; the source of each default is
+  beside it in workflow/config/default.yaml.
 type: object
+additionalProperties: false
+required: [seeds, cases, control_period_s, experiment, setup_a, hand]
+
+$defs:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+
+properties:
+  seeds:
+    description: RNG seeds; one seed is one experimenter session per case.
+    type: array
+    items: {type: integer, minimum: 0}
+    minItems: 1
+    default: [0]
+  cases:
+    description: Compensator cases of Sec. 5 to run (names as in sims.compensator.CASES).
+    type: array
+    items: {enum: [NC, C, CD, P, PD, alpha_N, alpha_H, algFC2]}
+    minItems: 1
+    default: [NC, C, CD, P, PD]
+  control_period_s:
+    description: T (s), the sampling interval of the controller (Sec. 5).
+    $ref: "#/$defs/positive"
+    default: 0.001
+
+  experiment:
+    description: The Sec. 5 experiment, shared by the setups.
+    type: object
+    additionalProperties: false
+    required: [n_cycles, window_s]
+    properties:
+      n_cycles:
+        description: Cycles per session (a cycle is one movement each way); Sec. 5.1 uses 30.
+        type: integer
+        minimum: 1
+        default: 30
+      window_s:
+        description: (s) Length of the window after each beat over which a force peak is taken (Sec. 5.1).
+        $ref: "#/$defs/positive"
+        default: 1.5
+
+  setup_a:
+    description: Setup A, the belt-driven ball-screw stage.
+    type: object
+    additionalProperties: false
+    required: [plant, compensator, sec6, experiment]
+    properties:
+      plant:
+        description: The plant's physical parameters (sims.setup_a.SetupAParams).
+        type: object
+        additionalProperties: false
+        required:
+          - motor_rotor_inertia_kg_m2
+          - screw_lead_m
+          - encoder_counts_per_rev
+          - end_effector_mass_kg
+          - belt_stiffness_n_per_m
+          - belt_damping_ratio
+          - friction_positive_n
+          - friction_negative_n
+          - viscous_friction_n_s_per_m
+          - gravity_m_per_s2
+          - physics_substeps
+        properties:
+          motor_rotor_inertia_kg_m2:
+            description: (kg m²) Rotor (and pulley) inertia; reflected through the screw as J (2π/lead)².
+            $ref: "#/$defs/positive"
+            default: 2.0e-5
+          screw_lead_m:
+            description: (m) Ball-screw lead per revolution (Sec. 2.1).
+            $ref: "#/$defs/positive"
+            default: 0.02
+          encoder_counts_per_rev:
+            description: Encoder counts per motor revolution (Sec. 2.1).
+            type: integer
+            minimum: 1
+            default: 4000
+          end_effector_mass_kg:
+            description: (kg) Carriage, nut, reflected screw, force sensor and grip.
+            $ref: "#/$defs/positive"
+            default: 2.0
+          belt_stiffness_n_per_m:
+            description: (N/m) K_b, the timing belt's stiffness between motor and end-effector.
+            $ref: "#/$defs/positive"
+            default: 1.7e6
+          belt_damping_ratio:
+            description: Damping ratio ζ of the two-mass belt mode (dimensionless).
+            $ref: "#/$defs/nonnegative"
+            default: 0.03
+          friction_positive_n:
+            description: (N) F_p, the breakaway force for motion in +x seen from the actuator.
+            $ref: "#/$defs/nonnegative"
+            default: 35.0
+          friction_negative_n:
+            description: (N) F_n, the breakaway force magnitude for motion in −x.
+            $ref: "#/$defs/nonnegative"
+            default: 25.0
+          viscous_friction_n_s_per_m:
+            description: (N s/m) c, the slope of the straight Φ(v) = c v (Fig. 4a).
+            $ref: "#/$defs/nonnegative"
+            default: 50.0
+          gravity_m_per_s2:
+            description: (m/s²) Gravity; with the end-effector's mass it sets the stage's incline.
+            $ref: "#/$defs/nonnegative"
+            default: 9.81
+          physics_substeps:
+            description: PyBullet steps per control period (the belt spring is applied at each).
+            type: integer
+            minimum: 1
+            default: 4
+      compensator:
+        description: The compensator's parameters on Setup A (Sec. 5.1).
+        type: object
+        additionalProperties: false
+        required: [stiffness_n_per_m, alpha_per_s, dither_ratio, dither_frequency_rad_per_s, friction_source]
+        properties:
+          stiffness_n_per_m:
+            description: (N/m) K, the compensator's elastic element.
+            $ref: "#/$defs/positive"
+            default: 1.2e6
+          alpha_per_s:
+            description: (1/s) α for the cases P and PD.
+            $ref: "#/$defs/nonnegative"
+            default: 20.0
+          dither_ratio:
+            description: R_d for the cases CD and PD (dimensionless).
+            $ref: "#/$defs/nonnegative"
+            default: 1.0
+          dither_frequency_rad_per_s:
+            description: (rad/s) Ω_d, the dither's angular frequency.
+            type: number
+            default: 94.24777960769379
+          friction_source:
+            description: Where the compensator's F_p, F_n and Φ come from; 'truth' is the plant's own values.
+            enum: [truth]
+            default: truth
+      sec6:
+        description: On-line α (Sec. 6.2) on Setup A.
+        type: object
+        additionalProperties: false
+        required: [alpha_nominal_per_s, alpha_high_per_s, rate_w, velocity_threshold_m_per_s, dither_ratio]
+        properties:
+          alpha_nominal_per_s:
+            description: (1/s) α_N.
+            $ref: "#/$defs/nonnegative"
+            default: 20.0
+          alpha_high_per_s:
+            description: (1/s) α_H.
+            $ref: "#/$defs/nonnegative"
+            default: 500.0
+          rate_w:
+            description: R_W, the change of w per control period (dimensionless).
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.01
+          velocity_threshold_m_per_s:
+            description: (m/s) V_W.
+            $ref: "#/$defs/nonnegative"
+            default: 0.01
+          dither_ratio:
+            description: R_d in Sec. 6.2 (dimensionless).
+            $ref: "#/$defs/nonnegative"
+            default: 0.5
+      experiment:
+        description: Setup A's experiment.
+        type: object
+        additionalProperties: false
+        required: [stroke_m]
+        properties:
+          stroke_m:
+            description: (m) Distance between the two visual markers.
+            $ref: "#/$defs/positive"
+            default: 0.10
+
+  hand:
+    description: The simulated experimenter (sims.hand.ExperimenterParams).
+    type: object
+    additionalProperties: false
+    required:
+      - metronome_hz
+      - lead_in_s
+      - movement_duration_s
+      - movement_duration_cv
+      - asynchrony_mean_s
+      - asynchrony_sd_fraction
+      - endpoint_sd_m
+      - hand_mass_kg
+      - stiffness_n_per_m
+      - damping_n_s_per_m
+      - correction_gain_n_per_m_s
+      - correction_leak_s
+    properties:
+      metronome_hz:
+        description: (Hz) The metronome's frequency; one movement per beat.
+        $ref: "#/$defs/positive"
+        default: 0.667
+      lead_in_s:
+        description: (s) Rest before the first beat; skipped by the analysis.
+        $ref: "#/$defs/nonnegative"
+        default: 1.5
+      movement_duration_s:
+        description: (s) Mean duration of a planned minimum-jerk movement.
+        $ref: "#/$defs/positive"
+        default: 0.6
+      movement_duration_cv:
+        description: Coefficient of variation of the movement duration (dimensionless).
+        $ref: "#/$defs/nonnegative"
+        default: 0.1
+      asynchrony_mean_s:
+        description: (s) Mean delay of movement onset after the beat.
+        type: number
+        default: 0.0
+      asynchrony_sd_fraction:
+        description: Standard deviation of the onset asynchrony as a fraction of the beat interval.
+        $ref: "#/$defs/nonnegative"
+        default: 0.03
+      endpoint_sd_m:
+        description: (m) Standard deviation of a planned end point about its marker, per axis.
+        $ref: "#/$defs/nonnegative"
+        default: 0.001
+      hand_mass_kg:
+        description: (kg) Mass of hand and forearm moving rigidly with the grip.
+        $ref: "#/$defs/positive"
+        default: 1.0
+      stiffness_n_per_m:
+        description: (N/m) K_h, the arm's endpoint stiffness about the planned motion.
+        $ref: "#/$defs/nonnegative"
+        default: 500.0
+      damping_n_s_per_m:
+        description: (N s/m) B_h, the arm's endpoint damping.
+        $ref: "#/$defs/nonnegative"
+        default: 30.0
+      correction_gain_n_per_m_s:
+        description: (N/(m s)) K_v, the rate at which visual correction builds force per metre of error.
+        $ref: "#/$defs/nonnegative"
+        default: 1000.0
+      correction_leak_s:
+        description: (s) τ_v, the time over which the correction force is released once past the plan.
+        $ref: "#/$defs/positive"
+        default: 0.1

@@ -1,0 +1,236 @@
+"""The simulated experimenter (Sec. 5.1): one human, the same in every case, who knows nothing of
+the compensator.
+
+At each beat of a metronome the experimenter plans a minimum-jerk movement (Flash & Hogan 1985) to
+the next visual marker, with the timing variability of metronome-paced movement (Repp 2005) and
+some variability of duration and end point, all drawn from one seeded RNG: a seed is one session.
+The hand then drives the grip through its own impedance:
+
+    f_drive = m_ff a_plan + K_h (x_plan − x) + B_h (v_plan − v) + f_v,
+    df_v/dt = K_v (x_plan − x) − [f_v (x_plan − x) < 0] f_v / τ_v,
+
+where m_ff is the learned mass of the device (people learn a tool's mass), K_h and B_h are the
+endpoint stiffness and damping of the arm (Mussa-Ivaldi et al. 1985; Tsuji et al. 1995) and f_v is
+visual correction: while behind the plan the experimenter pushes harder, at a rate proportional to
+the error; once past it, that extra push is also released with τ_v (anti-windup). K_v is bounded by
+stability with the device's inertia alone: for a frictionless device of mass m the loop
+m s³ + B_h s² + K_h s + K_v is stable only for K_v < B_h K_h / m; the default keeps a margin of 3,
+and with it the same hand stops both a frictionless and an uncompensated device at the marker.
+
+The hand's mass m_h moves rigidly with the grip; the experimenter also carries its own weight on an
+inclined stage. The force sensor between hand and grip then reads
+
+    f_e = f_drive − m_h a,
+
+the drive minus what accelerating the hand's own mass takes (a: the grip's acceleration). The plan
+is computed once for the whole session (:func:`plan_session`), so the control loop only evaluates
+the impedance.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+__all__ = ["Experimenter", "ExperimenterParams", "SessionPlan", "minimum_jerk", "plan_session"]
+
+
+@dataclass(frozen=True)
+class ExperimenterParams:
+    """The experimenter; every field's unit is in its name, its source in the config."""
+
+    metronome_hz: float
+    lead_in_s: float
+    n_movements: int
+    movement_duration_s: float
+    movement_duration_cv: float
+    asynchrony_mean_s: float
+    asynchrony_sd_fraction: float
+    endpoint_sd_m: float
+    hand_mass_kg: float
+    stiffness_n_per_m: float
+    damping_n_s_per_m: float
+    correction_gain_n_per_m_s: float
+    correction_leak_s: float
+
+    def __post_init__(self) -> None:
+        for name in (
+            "metronome_hz",
+            "n_movements",
+            "movement_duration_s",
+            "hand_mass_kg",
+            "correction_leak_s",
+        ):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"hand.{name} = {v!r} is not allowed: it must be > 0")
+        for name in (
+            "lead_in_s",
+            "movement_duration_cv",
+            "asynchrony_sd_fraction",
+            "endpoint_sd_m",
+            "stiffness_n_per_m",
+            "damping_n_s_per_m",
+            "correction_gain_n_per_m_s",
+        ):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"hand.{name} = {v!r} is not allowed: it must be ≥ 0")
+        if self.movement_duration_s >= self.beat_interval_s:
+            raise ValueError(
+                f"hand.movement_duration_s = {self.movement_duration_s} is not allowed: "
+                f"it must be shorter than the beat interval {self.beat_interval_s:.3f} s"
+            )
+
+    @property
+    def beat_interval_s(self) -> float:
+        """The metronome's period, 1/f (1.5 s at 0.667 Hz)."""
+        return 1.0 / self.metronome_hz
+
+    @property
+    def session_s(self) -> float:
+        """Lead-in plus one beat interval per movement."""
+        return self.lead_in_s + self.n_movements * self.beat_interval_s
+
+
+def minimum_jerk(tau: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The minimum-jerk profile (Flash & Hogan 1985) at normalised time τ ∈ [0, 1].
+
+    Returns s, ds/dτ and d²s/dτ² of s = 10τ³ − 15τ⁴ + 6τ⁵; τ is clipped to [0, 1].
+    """
+    t = np.clip(tau, 0.0, 1.0)
+    s = t**3 * (10 - 15 * t + 6 * t**2)
+    ds = 30 * t**2 * (1 - t) ** 2
+    dds = 60 * t * (1 - t) * (1 - 2 * t)
+    return s, ds, dds
+
+
+@dataclass(frozen=True)
+class SessionPlan:
+    """The experimenter's planned motion, sampled at every control tick.
+
+    ``position``, ``velocity`` and ``acceleration`` have shape (n_ticks, d); ``beat_index`` is the
+    index of the last beat at or before each tick (−1 during the lead-in); ``beat_times_s`` the
+    beats; ``onset_s``, ``duration_s`` and ``endpoint`` each movement's drawn timing and end.
+    """
+
+    time_s: np.ndarray
+    position: np.ndarray
+    velocity: np.ndarray
+    acceleration: np.ndarray
+    beat_index: np.ndarray
+    beat_times_s: np.ndarray
+    onset_s: np.ndarray
+    duration_s: np.ndarray
+    endpoint: np.ndarray
+    markers: np.ndarray
+
+
+def plan_session(
+    params: ExperimenterParams, markers: np.ndarray, rng: np.random.Generator, period_s: float
+) -> SessionPlan:
+    """Plan a session: movement k goes from marker k to marker k + 1 at beat k.
+
+    Parameters
+    ----------
+    markers
+        Shape (n_movements + 1, d): the visual markers in visiting order, the first being the start.
+    rng
+        The session's random generator; draws are made in a fixed order.
+    period_s
+        The control period at which the plan is sampled.
+    """
+    markers = np.asarray(markers, dtype=float)
+    n = params.n_movements
+    if markers.shape[0] != n + 1:
+        raise ValueError(f"markers has {markers.shape[0]} rows; n_movements + 1 = {n + 1} required")
+    interval = params.beat_interval_s
+    beats = params.lead_in_s + interval * np.arange(n)
+    asynchrony = rng.normal(params.asynchrony_mean_s, params.asynchrony_sd_fraction * interval, n)
+    duration = params.movement_duration_s * (
+        1 + params.movement_duration_cv * rng.standard_normal(n)
+    )
+    endpoint = markers[1:] + params.endpoint_sd_m * rng.standard_normal(markers[1:].shape)
+    onset = beats + asynchrony
+    # A drawn duration is bounded below by 30 % of the mean and above by 90 % of the time to the
+    # next onset: a movement never overlaps the next one.
+    gap = np.append(np.diff(onset), interval)
+    duration = np.clip(duration, 0.3 * params.movement_duration_s, 0.9 * gap)
+
+    n_ticks = round(params.session_s / period_s) + 1
+    t = period_s * np.arange(n_ticks)
+    d = markers.shape[1]
+    pos = np.repeat(markers[:1], n_ticks, axis=0)
+    vel = np.zeros((n_ticks, d))
+    acc = np.zeros((n_ticks, d))
+    start = markers[0]
+    for k in range(n):
+        i0 = max(math.floor(onset[k] / period_s), 0)
+        i1 = math.ceil((onset[k] + duration[k]) / period_s)
+        seg = slice(i0, n_ticks)
+        tau = (t[seg] - onset[k]) / duration[k]
+        s, ds, dds = minimum_jerk(tau)
+        delta = endpoint[k] - start
+        pos[seg] = start + s[:, None] * delta
+        vel[i0:i1] = (ds[: i1 - i0, None] / duration[k]) * delta
+        acc[i0:i1] = (dds[: i1 - i0, None] / duration[k] ** 2) * delta
+        vel[i1:] = 0.0
+        acc[i1:] = 0.0
+        start = endpoint[k]
+    beat_index = np.searchsorted(beats, t + 1e-12, side="right") - 1
+    return SessionPlan(t, pos, vel, acc, beat_index, beats, onset, duration, endpoint, markers)
+
+
+class Experimenter:
+    """The hand's impedance along one or more axes, stepped once per control period.
+
+    Parameters
+    ----------
+    params
+        The experimenter.
+    plan
+        The session's plan (:func:`plan_session`).
+    feedforward_mass_kg
+        m_ff, the learned mass of what the hand moves (the device's moving mass plus the hand's).
+    """
+
+    def __init__(self, params: ExperimenterParams, plan: SessionPlan, feedforward_mass_kg: float):
+        self.params = params
+        self.plan = plan
+        self._x = plan.position.tolist()
+        self._v = plan.velocity.tolist()
+        self._ff = (feedforward_mass_kg * plan.acceleration).tolist()
+        self._dim = plan.position.shape[1]
+        dt = float(plan.time_s[1] - plan.time_s[0])
+        self._dt = dt
+        self._kh = params.stiffness_n_per_m
+        self._bh = params.damping_n_s_per_m
+        self._kv_dt = params.correction_gain_n_per_m_s * dt
+        self._leak = 1.0 - dt / params.correction_leak_s
+        self.correction_n = [0.0] * self._dim
+        self._drive = [0.0] * self._dim
+        self._v_prev: list[float] | None = None
+
+    def drive(self, k: int, x: list[float], v: list[float]) -> list[float]:
+        """The drive force at tick ``k`` given the grip's position ``x`` and velocity ``v``."""
+        xp, vp, ff = self._x[k], self._v[k], self._ff[k]
+        kh, bh = self._kh, self._bh
+        out = []
+        for j in range(self._dim):
+            e = xp[j] - x[j]
+            fv = self.correction_n[j]
+            # Anti-windup: push harder while behind the plan; once past it, the extra push is
+            # also released with τ_v rather than only wound back by the (now opposite) error.
+            if fv * e < 0.0:
+                fv *= self._leak
+            fv += self._kv_dt * e
+            self.correction_n[j] = fv
+            out.append(ff[j] + kh * e + bh * (vp[j] - v[j]) + fv)
+        return out
+
+    def sensor(self, drive_prev: list[float], v_prev: list[float], v: list[float]) -> list[float]:
+        """The force sensor's mean reading over the last period: f_drive − m_h Δv/T."""
+        m, dt = self.params.hand_mass_kg, self._dt
+        return [drive_prev[j] - m * (v[j] - v_prev[j]) / dt for j in range(self._dim)]

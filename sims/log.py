@@ -1,0 +1,251 @@
+"""Run logs in MCAP: one message per control tick on each topic, log time = simulated time.
+
+Topics (package ``fcrepro``, protobuf with the schema embedded as a FileDescriptorSet, so that the
+Foxglove app opens and plots them; every per-joint or per-axis quantity is a repeated field):
+
+======================  =========================================================================
+``/config``             one JSON message: the resolved parameters, setup, case, seed, version
+``/encoder``            ``position``: the quantised motor position per joint (m or rad, link side)
+``/compensator``        ``f``, ``f_m``, ``f_d``, ``f_phi`` (N or N·m), ``q``, ``alpha`` (1/s),
+                        ``w``, ``static`` per joint
+``/force_sensor``       ``force``: f_e, the hand's force on the grip per axis (N)
+``/hand``               ``planned_position`` per axis (m), ``beat_index`` (−1 in the lead-in)
+``/truth``              ``end_effector_position``, ``end_effector_velocity`` per axis,
+                        ``transmission_force`` and ``friction_force`` per joint,
+                        ``motor_position`` per joint (unquantised)
+======================  =========================================================================
+
+Writing uses the Foxglove SDK's MCAP writer (Rust; zstd chunks), about four times cheaper per
+message than the pure-Python ``mcap`` writer (0.8 vs 3.2 µs, measured): a run has about half a
+million messages. Reading uses the ``mcap`` package with CRC validation. Messages are encoded with
+numpy in one pass: every field is a packed repeated ``double``/``bool`` or an ``sfixed32``, so a
+topic's messages all have one fixed layout; :func:`read_log` checks that layout against protobuf's
+own decoding of the first message of each topic.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
+PACKAGE = "fcrepro"
+
+#: Topic → message name and its fields (name, protobuf type). Field numbers follow the order.
+TOPICS: dict[str, tuple[str, tuple[tuple[str, str], ...]]] = {
+    "/encoder": ("Encoder", (("position", "double"),)),
+    "/compensator": (
+        "Compensator",
+        (
+            ("f", "double"),
+            ("f_m", "double"),
+            ("f_d", "double"),
+            ("f_phi", "double"),
+            ("q", "double"),
+            ("alpha", "double"),
+            ("w", "double"),
+            ("static", "bool"),
+        ),
+    ),
+    "/force_sensor": ("ForceSensor", (("force", "double"),)),
+    "/hand": ("Hand", (("planned_position", "double"), ("beat_index", "sfixed32"))),
+    "/truth": (
+        "Truth",
+        (
+            ("end_effector_position", "double"),
+            ("end_effector_velocity", "double"),
+            ("transmission_force", "double"),
+            ("friction_force", "double"),
+            ("motor_position", "double"),
+        ),
+    ),
+}
+
+_PB_TYPE = {
+    "double": descriptor_pb2.FieldDescriptorProto.TYPE_DOUBLE,
+    "bool": descriptor_pb2.FieldDescriptorProto.TYPE_BOOL,
+    "sfixed32": descriptor_pb2.FieldDescriptorProto.TYPE_SFIXED32,
+}
+
+
+def file_descriptor_set() -> bytes:
+    """The FileDescriptorSet of every topic's message, as MCAP's protobuf schema data."""
+    fd = descriptor_pb2.FileDescriptorProto(name="fcrepro.proto", package=PACKAGE, syntax="proto3")
+    for name, fields in TOPICS.values():
+        msg = fd.message_type.add(name=name)
+        for number, (field, kind) in enumerate(fields, start=1):
+            label = (
+                descriptor_pb2.FieldDescriptorProto.LABEL_OPTIONAL
+                if kind == "sfixed32"
+                else descriptor_pb2.FieldDescriptorProto.LABEL_REPEATED
+            )
+            msg.field.add(name=field, number=number, type=_PB_TYPE[kind], label=label)
+    return descriptor_pb2.FileDescriptorSet(file=[fd]).SerializeToString()
+
+
+def _layout(topic: str, counts: Mapping[str, int]) -> np.dtype:
+    """The byte layout of one message: per field its tag, (length) and values."""
+    spec = []
+    for number, (field, kind) in enumerate(TOPICS[topic][1], start=1):
+        if kind == "sfixed32":
+            spec += [(f"_t{number}", "u1"), (field, "<i4")]
+            continue
+        n = counts[field]
+        size = n * (8 if kind == "double" else 1)
+        if not 0 < size < 128:
+            raise ValueError(f"{topic}.{field}: {n} values do not fit the one-byte length layout")
+        spec += [(f"_t{number}", "u1"), (f"_l{number}", "u1")]
+        spec.append((field, "<f8" if kind == "double" else "u1", (n,)))
+    return np.dtype(spec)
+
+
+def encode(topic: str, columns: Mapping[str, np.ndarray]) -> list[bytes]:
+    """Encode a topic's messages: ``columns[field]`` has shape (n_messages, n) or (n_messages,)."""
+    arrays = {k: np.asarray(v) for k, v in columns.items()}
+    counts = {k: (1 if v.ndim == 1 else v.shape[1]) for k, v in arrays.items()}
+    dtype = _layout(topic, counts)
+    n_msgs = len(next(iter(arrays.values())))
+    rec = np.zeros(n_msgs, dtype=dtype)
+    for number, (field, kind) in enumerate(TOPICS[topic][1], start=1):
+        values = arrays[field]
+        if kind == "sfixed32":
+            rec[f"_t{number}"] = (number << 3) | 5  # wire type 5: 32-bit
+            rec[field] = values
+            continue
+        rec[f"_t{number}"] = (number << 3) | 2  # wire type 2: length-delimited (packed)
+        rec[f"_l{number}"] = counts[field] * (8 if kind == "double" else 1)
+        rec[field] = values.reshape(n_msgs, counts[field])
+    raw = rec.tobytes()
+    size = dtype.itemsize
+    return [raw[i : i + size] for i in range(0, n_msgs * size, size)]
+
+
+def write_log(
+    path: str | os.PathLike, config: Mapping, time_s: np.ndarray, topics: Mapping[str, Mapping]
+) -> None:
+    """Write a run's log to ``path`` atomically (a temporary file renamed on success).
+
+    Parameters
+    ----------
+    config
+        The ``/config`` message (JSON-serialisable).
+    time_s
+        The control ticks' simulated times, shape (n_ticks,).
+    topics
+        Topic → field → values per tick (see :data:`TOPICS`).
+    """
+    import foxglove
+    from foxglove.mcap import MCAPCompression, MCAPWriteOptions
+
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fds = file_descriptor_set()
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would make the log private
+    try:
+        ctx = foxglove.Context()
+        options = MCAPWriteOptions(compression=MCAPCompression.Zstd, compression_threads=0)
+        writer = foxglove.open_mcap(tmp, allow_overwrite=True, context=ctx, writer_options=options)
+        cfg_channel = foxglove.Channel(
+            "/config",
+            message_encoding="json",
+            schema=foxglove.Schema(name="fcrepro.Config", encoding="jsonschema", data=b"{}"),
+            context=ctx,
+        )
+        channels, payloads = [], []
+        for topic, (name, _) in TOPICS.items():
+            schema = foxglove.Schema(name=f"{PACKAGE}.{name}", encoding="protobuf", data=fds)
+            channels.append(
+                foxglove.Channel(topic, message_encoding="protobuf", schema=schema, context=ctx)
+            )
+            payloads.append(encode(topic, topics[topic]))
+        log_ns = np.round(np.asarray(time_s) * 1e9).astype(np.int64).tolist()
+        cfg_channel.log(json.dumps(config, sort_keys=True).encode(), log_time=log_ns[0])
+        logs = [c.log for c in channels]
+        pairs = list(zip(logs, payloads, strict=True))
+        for i, t in enumerate(log_ns):
+            for log, data in pairs:
+                log(data[i], log_time=t)
+        writer.close()
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+
+
+def _message_class(schema_name: str, schema_data: bytes):
+    pool = descriptor_pool.DescriptorPool()
+    for f in descriptor_pb2.FileDescriptorSet.FromString(schema_data).file:
+        pool.Add(f)
+    return message_factory.GetMessageClass(pool.FindMessageTypeByName(schema_name))
+
+
+def read_log(
+    path: str | os.PathLike, topics: list[str] | None = None
+) -> tuple[dict, dict[str, pd.DataFrame]]:
+    """Read a run's log: its ``/config`` and a DataFrame per topic.
+
+    Each DataFrame is indexed by ``time_s``; a field with several values per message becomes
+    columns ``field_0``, ``field_1``, … (a single value: ``field``). CRCs are validated.
+    """
+    from mcap.reader import make_reader
+
+    wanted = None if topics is None else ["/config", *topics]
+    config: dict = {}
+    raw: dict[str, list[bytes]] = {}
+    times: dict[str, list[int]] = {}
+    schemas: dict[str, tuple[str, bytes]] = {}
+    with open(path, "rb") as f:
+        reader = make_reader(f, validate_crcs=True)
+        for schema, channel, message in reader.iter_messages(topics=wanted, log_time_order=False):
+            if channel.topic == "/config":
+                config = json.loads(message.data)
+                continue
+            raw.setdefault(channel.topic, []).append(message.data)
+            times.setdefault(channel.topic, []).append(message.log_time)
+            schemas[channel.topic] = (schema.name, schema.data)
+    frames = {}
+    for topic, datas in raw.items():
+        frames[topic] = _decode(topic, datas, np.asarray(times[topic]), *schemas[topic])
+    return config, frames
+
+
+def _decode(topic: str, datas: list[bytes], log_ns: np.ndarray, name: str, data: bytes):
+    cls = _message_class(name, data)
+    first = cls.FromString(datas[0])
+    counts = {
+        field: len(getattr(first, field)) for field, kind in TOPICS[topic][1] if kind != "sfixed32"
+    }
+    dtype = _layout(topic, counts)
+    if any(len(d) != dtype.itemsize for d in datas):
+        raise ValueError(f"{topic}: messages of unexpected size; not a log of this package")
+    rec = np.frombuffer(b"".join(datas), dtype=dtype)
+    columns: dict[str, np.ndarray] = {}
+    for field, kind in TOPICS[topic][1]:
+        values = rec[field]
+        if kind == "sfixed32":
+            if values[0] != getattr(first, field):
+                raise ValueError(f"{topic}.{field}: layout check against protobuf failed")
+            columns[field] = values.astype(np.int64)
+            continue
+        if not np.array_equal(values[0].astype(float), np.asarray(getattr(first, field), float)):
+            raise ValueError(f"{topic}.{field}: layout check against protobuf failed")
+        if kind == "bool":
+            values = values.astype(bool)
+        if values.shape[1] == 1:
+            columns[field] = values[:, 0]
+        else:
+            for j in range(values.shape[1]):
+                columns[f"{field}_{j}"] = values[:, j]
+    order = np.argsort(log_ns, kind="stable")
+    index = pd.Index(log_ns[order] / 1e9, name="time_s")
+    return pd.DataFrame({k: v[order] for k, v in columns.items()}, index=index)

@@ -1,0 +1,283 @@
+"""Setup A (Sec. 2, Fig. 2): a servomotor driving a ball-screw end-effector through a timing belt.
+
+Two bodies on prismatic joints in PyBullet (``setup_a.urdf`` in ``models/``): the motor side (the
+rotor's inertia reflected through the screw, m = J (2π/lead)²) and the end-effector (carriage, nut,
+screw, sensor and grip). The belt is a spring-damper between them, applied every physics step.
+Friction sits on the end-effector side and is realised by the engine: a velocity motor with target
+0 and maximum force F_c (Coulomb, sticks without creep) and the joint damping c (the straight Φ of
+Fig. 4a). The asymmetry F_p ≠ F_n of Fig. 4a is the end-effector's weight on an axis inclined by θ,
+m_e g sin θ = (F_p − F_n)/2, so that the actuator breaks it away at +F_p and −F_n; the incline is
+expressed by tilting gravity in the stage frame, in a direction the motor's axis does not see.
+
+Positions are along the stage in m (positive: away from the motor), forces in N.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from importlib import resources
+
+import pybullet as pb
+
+MOTOR_JOINT = 0
+END_EFFECTOR_JOINT = 1
+
+
+@dataclass(frozen=True)
+class SetupAParams:
+    """Physical parameters of Setup A; every field's unit is in its name (see the config)."""
+
+    motor_rotor_inertia_kg_m2: float
+    screw_lead_m: float
+    encoder_counts_per_rev: int
+    end_effector_mass_kg: float
+    belt_stiffness_n_per_m: float
+    belt_damping_ratio: float
+    friction_positive_n: float
+    friction_negative_n: float
+    viscous_friction_n_s_per_m: float
+    gravity_m_per_s2: float
+    control_period_s: float
+    physics_substeps: int
+
+    def __post_init__(self) -> None:
+        positive = (
+            "motor_rotor_inertia_kg_m2",
+            "screw_lead_m",
+            "encoder_counts_per_rev",
+            "end_effector_mass_kg",
+            "belt_stiffness_n_per_m",
+            "control_period_s",
+            "physics_substeps",
+        )
+        for name in positive:
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"setup_a.{name} = {v!r} is not allowed: it must be > 0")
+        for name in (
+            "belt_damping_ratio",
+            "friction_positive_n",
+            "friction_negative_n",
+            "viscous_friction_n_s_per_m",
+            "gravity_m_per_s2",
+        ):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"setup_a.{name} = {v!r} is not allowed: it must be ≥ 0")
+        bias = abs(self.friction_positive_n - self.friction_negative_n) / 2
+        if bias > 0 and bias >= self.coulomb_n:
+            raise ValueError(
+                "setup_a.friction_positive_n and friction_negative_n must be such that "
+                "|F_p − F_n|/2 < (F_p + F_n)/2 (the carriage must stick on its incline)"
+            )
+        if bias > 0 and bias > self.end_effector_mass_kg * self.gravity_m_per_s2:
+            raise ValueError(
+                "setup_a: (F_p − F_n)/2 exceeds the end-effector's weight m_e g; "
+                "no incline can produce it"
+            )
+
+    @property
+    def motor_mass_kg(self) -> float:
+        """The rotor's inertia reflected through the screw: J (2π/lead)²."""
+        return self.motor_rotor_inertia_kg_m2 * (2 * math.pi / self.screw_lead_m) ** 2
+
+    @property
+    def encoder_resolution_m(self) -> float:
+        """One encoder count at the end-effector: lead / counts (5 µm, Sec. 2.1)."""
+        return self.screw_lead_m / self.encoder_counts_per_rev
+
+    @property
+    def coulomb_n(self) -> float:
+        """The symmetric Coulomb level F_c = (F_p + F_n)/2 realised by the velocity motor."""
+        return (self.friction_positive_n + self.friction_negative_n) / 2
+
+    @property
+    def incline_rad(self) -> float:
+        """θ with m_e g sin θ = (F_p − F_n)/2: the weight biases breakaway to +F_p / −F_n."""
+        bias = (self.friction_positive_n - self.friction_negative_n) / 2
+        if bias == 0:
+            return 0.0
+        return math.asin(bias / (self.end_effector_mass_kg * self.gravity_m_per_s2))
+
+    @property
+    def reduced_mass_kg(self) -> float:
+        """μ = m_m m_e / (m_m + m_e), the mass of the belt mode."""
+        mm, me = self.motor_mass_kg, self.end_effector_mass_kg
+        return mm * me / (mm + me)
+
+    @property
+    def belt_damping_n_s_per_m(self) -> float:
+        """c_b = 2 ζ sqrt(K_b μ): the damping that gives the belt mode the ratio ζ."""
+        return (
+            2
+            * self.belt_damping_ratio
+            * math.sqrt(self.belt_stiffness_n_per_m * self.reduced_mass_kg)
+        )
+
+    @property
+    def belt_mode_hz(self) -> float:
+        """The free two-mass belt mode, (1/2π) sqrt(K_b (1/m_m + 1/m_e))."""
+        return math.sqrt(self.belt_stiffness_n_per_m / self.reduced_mass_kg) / (2 * math.pi)
+
+    @property
+    def physics_time_step_s(self) -> float:
+        """The PyBullet step: the control period over the number of substeps."""
+        return self.control_period_s / self.physics_substeps
+
+
+class SetupA:
+    """Setup A in its own PyBullet client (DIRECT mode).
+
+    Parameters
+    ----------
+    params
+        The plant's physical parameters.
+    extra_end_effector_mass_kg
+        Mass rigidly attached to the end-effector, e.g. the experimenter's hand (its weight on the
+        incline is then the hand's to carry, see :mod:`sims.hand`).
+    """
+
+    n_joints = 1
+
+    def __init__(self, params: SetupAParams, extra_end_effector_mass_kg: float = 0.0) -> None:
+        self.params = params
+        self.client = pb.connect(pb.DIRECT)
+        cid = self.client
+        urdf = resources.files("sims") / "models" / "setup_a.urdf"
+        with resources.as_file(urdf) as path:
+            self.body = pb.loadURDF(
+                str(path),
+                useFixedBase=True,
+                flags=pb.URDF_USE_INERTIA_FROM_FILE,
+                physicsClientId=cid,
+            )
+        pb.setTimeStep(params.physics_time_step_s, physicsClientId=cid)
+        theta = params.incline_rad
+        g = params.gravity_m_per_s2
+        # The stage frame: x along the screw (uphill positive), y the motor's fictitious axis.
+        pb.setGravity(-g * math.sin(theta), 0.0, -g * math.cos(theta), physicsClientId=cid)
+        self.end_effector_mass_kg = params.end_effector_mass_kg + extra_end_effector_mass_kg
+        for joint, mass in (
+            (MOTOR_JOINT, params.motor_mass_kg),
+            (END_EFFECTOR_JOINT, self.end_effector_mass_kg),
+        ):
+            # Zero PyBullet's default link damping (0.04) so that only the modelled damping acts.
+            pb.changeDynamics(
+                self.body,
+                joint,
+                mass=mass,
+                linearDamping=0.0,
+                angularDamping=0.0,
+                jointDamping=0.0,
+                physicsClientId=cid,
+            )
+        pb.changeDynamics(
+            self.body,
+            END_EFFECTOR_JOINT,
+            jointDamping=params.viscous_friction_n_s_per_m,
+            physicsClientId=cid,
+        )
+        # The motor side is torque driven: its default velocity motor is switched off.
+        pb.setJointMotorControl2(
+            self.body, MOTOR_JOINT, pb.VELOCITY_CONTROL, force=0.0, physicsClientId=cid
+        )
+        self.set_coulomb_friction(params.coulomb_n)
+        self._kb = params.belt_stiffness_n_per_m
+        self._cb = params.belt_damping_n_s_per_m
+        self._res = params.encoder_resolution_m
+        self._joints = [MOTOR_JOINT, END_EFFECTOR_JOINT]
+        self._substeps = params.physics_substeps
+        self._state = self._read()
+
+    # -- configuration -----------------------------------------------------------------------
+    def set_coulomb_friction(self, coulomb_n: float) -> None:
+        """The engine's Coulomb friction on the end-effector: a velocity motor held at 0."""
+        pb.setJointMotorControl2(
+            self.body,
+            END_EFFECTOR_JOINT,
+            pb.VELOCITY_CONTROL,
+            targetVelocity=0.0,
+            force=coulomb_n,
+            physicsClientId=self.client,
+        )
+
+    def reset(self, motor_position_m: float = 0.0, end_effector_position_m: float = 0.0) -> None:
+        """Place both bodies at rest."""
+        for joint, x in (
+            (MOTOR_JOINT, motor_position_m),
+            (END_EFFECTOR_JOINT, end_effector_position_m),
+        ):
+            pb.resetJointState(self.body, joint, x, 0.0, physicsClientId=self.client)
+        self._state = self._read()
+
+    def close(self) -> None:
+        """Disconnect the physics client."""
+        pb.disconnect(physicsClientId=self.client)
+
+    # -- stepping ------------------------------------------------------------------------------
+    def _read(self) -> tuple:
+        return pb.getJointStates(self.body, self._joints, physicsClientId=self.client)
+
+    def advance(self, actuator_force_n: float, end_effector_force_n: float) -> None:
+        """Hold both forces for one control period (zero-order hold), the belt updated each step.
+
+        ``actuator_force_n`` acts on the motor side, ``end_effector_force_n`` (e.g. the hand's) on
+        the end-effector.
+        """
+        body, cid, joints = self.body, self.client, self._joints
+        kb, cb = self._kb, self._cb
+        get, setm, step, torque = (
+            pb.getJointStates,
+            pb.setJointMotorControlArray,
+            pb.stepSimulation,
+            pb.TORQUE_CONTROL,
+        )
+        s = self._state
+        for _ in range(self._substeps):
+            (xm, vm, _, _), (xe, ve, _, _) = s
+            belt = kb * (xm - xe) + cb * (vm - ve)
+            setm(
+                body,
+                joints,
+                torque,
+                forces=(actuator_force_n - belt, belt + end_effector_force_n),
+                physicsClientId=cid,
+            )
+            step(physicsClientId=cid)
+            s = get(body, joints, physicsClientId=cid)
+        self._state = s
+
+    # -- accessors (of the state at the current control tick) -----------------------------------
+    def motor_position_m(self) -> float:
+        """The motor side's position (the rotor angle in stage units)."""
+        return self._state[0][0]
+
+    def motor_velocity_m_per_s(self) -> float:
+        """The motor side's velocity."""
+        return self._state[0][1]
+
+    def encoder_m(self) -> float:
+        """What the controller sees: the motor position quantised to whole counts (floor)."""
+        return math.floor(self._state[0][0] / self._res) * self._res
+
+    def end_effector_position_m(self) -> float:
+        """The end-effector's position."""
+        return self._state[1][0]
+
+    def end_effector_velocity_m_per_s(self) -> float:
+        """The end-effector's velocity."""
+        return self._state[1][1]
+
+    def belt_force_n(self) -> float:
+        """The belt's tension, K_b (x_m − x_e) + c_b (v_m − v_e), positive pulling the carriage."""
+        (xm, vm, _, _), (xe, ve, _, _) = self._state
+        return self._kb * (xm - xe) + self._cb * (vm - ve)
+
+    def friction_force_n(self) -> float:
+        """The friction the engine applied on the end-effector during the last step.
+
+        The velocity motor's force plus the joint damping −c v; positive along +x.
+        """
+        _, ve, _, motor = self._state[1]
+        return motor - self.params.viscous_friction_n_s_per_m * ve

@@ -1,0 +1,229 @@
+"""Physics checks of Setup A against values computed by hand, and the run machinery."""
+
+import dataclasses
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+
+from sims.config import ConfigError, load
+from sims.experiment import run, run_to_file, setup_a_params
+from sims.log import TOPICS, _message_class, read_log
+from sims.setup_a import SetupA
+
+
+@pytest.fixture(scope="module")
+def params():
+    return setup_a_params(load())
+
+
+def breakaway_force(plant, direction, rate_n_per_s=5.0, limit_n=80.0):
+    """Ramp a force on the end-effector; the force at which it has moved 1 µm."""
+    T = plant.params.control_period_s
+    x0 = plant.end_effector_position_m()
+    for k in range(int(limit_n / rate_n_per_s / T)):
+        f = direction * rate_n_per_s * k * T
+        plant.advance(0.0, f)
+        if abs(plant.end_effector_position_m() - x0) > 1e-6:
+            return abs(f)
+    raise AssertionError("no breakaway")
+
+
+def test_breakaway_at_fp_and_fn(params):
+    """A slow ramp moves the end-effector at +F_p and −F_n (the incline's bias), within 1 %."""
+    for direction, expected in ((+1, params.friction_positive_n), (-1, params.friction_negative_n)):
+        plant = SetupA(params)
+        try:
+            assert breakaway_force(plant, direction) == pytest.approx(expected, rel=0.01)
+        finally:
+            plant.close()
+
+
+def test_belt_mode_frequency(params):
+    """Free two-mass oscillation at (1/2π) sqrt(K_b (1/m_m + 1/m_e)), within 2 %."""
+    free = dataclasses.replace(
+        params,
+        friction_positive_n=0.0,
+        friction_negative_n=0.0,
+        viscous_friction_n_s_per_m=0.0,
+        belt_damping_ratio=0.0,
+    )
+    mm, me = free.motor_mass_kg, free.end_effector_mass_kg
+    expected_hz = math.sqrt(free.belt_stiffness_n_per_m * (1 / mm + 1 / me)) / (2 * math.pi)
+    plant = SetupA(free)
+    try:
+        plant.set_coulomb_friction(0.0)
+        plant.reset(10e-6, 0.0)
+        stretch = []
+        for _ in range(500):
+            plant.advance(0.0, 0.0)
+            stretch.append(plant.motor_position_m() - plant.end_effector_position_m())
+    finally:
+        plant.close()
+    s = np.array(stretch)
+    t = free.control_period_s * (1 + np.arange(len(s)))
+    i = np.nonzero(np.sign(s[:-1]) != np.sign(s[1:]))[0]
+    crossings = t[i] - s[i] * (t[i + 1] - t[i]) / (s[i + 1] - s[i])
+    measured_hz = (len(crossings) - 1) / 2 / (crossings[-1] - crossings[0])
+    assert measured_hz == pytest.approx(expected_hz, rel=0.02)
+
+
+def test_viscous_slope(params):
+    """With a constant push F > F_p the end-effector settles at v = (F − F_p)/c."""
+    plant = SetupA(params)
+    try:
+        force = params.friction_positive_n + 20.0
+        for _ in range(1000):  # 1 s: many times the mechanical time constant m/c
+            plant.advance(0.0, force)
+        v = plant.end_effector_velocity_m_per_s()
+    finally:
+        plant.close()
+    assert v == pytest.approx(20.0 / params.viscous_friction_n_s_per_m, rel=0.01)
+
+
+def test_encoder_resolution(params):
+    assert params.encoder_resolution_m == pytest.approx(5e-6)  # 0.02 m / 4000, Sec. 2.1
+    plant = SetupA(params)
+    try:
+        for x, counts in ((0.0, 0), (4.9e-6, 0), (5.1e-6, 1), (-0.1e-6, -1), (1e-3 + 1e-9, 200)):
+            plant.reset(x, 0.0)
+            assert plant.encoder_m() == pytest.approx(counts * 5e-6, abs=1e-15)
+    finally:
+        plant.close()
+
+
+def test_fig3_staircase_step(params):
+    """End-effector stuck, actuator force ramped: one more count every K_b · 5 µm newtons."""
+    plant = SetupA(params)
+    try:
+        plant.set_coulomb_friction(1e4)  # stuck whatever the belt does
+        T, rate = params.control_period_s, 2.0  # N/s: slow against the 200 Hz belt mode
+        forces, counts = [], []
+        for k in range(int(40.0 / rate / T)):
+            f = rate * k * T
+            plant.advance(f, 0.0)
+            forces.append(f)
+            counts.append(round(plant.encoder_m() / params.encoder_resolution_m))
+    finally:
+        plant.close()
+    counts = np.array(counts)
+    steps = np.array(forces)[1:][np.diff(counts) > 0]
+    expected = params.belt_stiffness_n_per_m * params.encoder_resolution_m
+    assert len(steps) >= 3
+    np.testing.assert_allclose(np.diff(steps), expected, rtol=0.01)
+    assert steps[0] == pytest.approx(expected, rel=0.01)  # nothing below one count (Fig. 3a)
+
+
+SMALL = ["experiment.n_cycles=2"]
+
+
+def test_same_seed_identical_log_message_by_message(tmp_path):
+    config = load(None, SMALL)
+    a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
+    run_to_file("A", "PD", 3, config, a, show_progress=False)
+    run_to_file("A", "PD", 3, config, b, show_progress=False)
+    with open(a, "rb") as fa, open(b, "rb") as fb:
+        ma = list(make_reader(fa).iter_messages(log_time_order=False))
+        mb = list(make_reader(fb).iter_messages(log_time_order=False))
+    assert len(ma) == len(mb) > 0
+    for (_, ca, xa), (_, cb, xb) in zip(ma, mb, strict=True):
+        assert (ca.topic, xa.log_time, xa.data) == (cb.topic, xb.log_time, xb.data)
+
+
+def test_other_seed_other_session():
+    config = load(None, SMALL)
+    a = run("A", "NC", 0, config).topics["/force_sensor"]["force"]
+    b = run("A", "NC", 1, config).topics["/force_sensor"]["force"]
+    assert not np.array_equal(a, b)
+
+
+def test_log_is_valid_mcap_with_every_topic(tmp_path):
+    out = tmp_path / "run.mcap"
+    log = run_to_file("A", "C", 0, load(None, SMALL), out, show_progress=False)
+    n_ticks = len(log.time_s)
+    with open(out, "rb") as f:
+        reader = make_reader(f, validate_crcs=True)
+        summary = reader.get_summary()
+        topics = {c.topic for c in summary.channels.values()}
+        assert topics == {"/config", *TOPICS}
+        counts = summary.statistics.channel_message_counts
+        for cid, channel in summary.channels.items():
+            assert counts[cid] == (1 if channel.topic == "/config" else n_ticks)
+        # protobuf itself decodes a message the way read_log does
+        schema, channel, message = next(reader.iter_messages(topics=["/compensator"]))
+        decoded = _message_class(schema.name, schema.data).FromString(message.data)
+    config, frames = read_log(out)
+    assert config["setup"] == "A" and config["case"] == "C" and config["seed"] == 0
+    assert list(frames["/compensator"].iloc[0][["f", "static"]]) == [
+        decoded.f[0],
+        decoded.static[0],
+    ]
+    np.testing.assert_array_equal(
+        frames["/truth"]["end_effector_position"], log.topics["/truth"]["end_effector_position"]
+    )
+    assert frames["/encoder"].index[1] == pytest.approx(1e-3)
+
+
+@pytest.mark.parametrize(
+    "setup, case, overrides, match",
+    [
+        ("Z", "PD", [], "setup = 'Z' is not known; allowed: A"),
+        ("A", "XX", [], "case = 'XX' is not known; allowed: NC"),
+        ("A", "PD", ["setup_a.plant.belt_stiffness_n_per_m=-1"], "belt_stiffness_n_per_m"),
+        ("A", "PD", ["hand.hand_mass_kg=heavy"], "hand.hand_mass_kg"),
+    ],
+)
+def test_bad_input_fails_before_simulation_and_writes_nothing(
+    tmp_path, setup, case, overrides, match
+):
+    out = tmp_path / "x.mcap"
+    with pytest.raises(ConfigError, match=match):
+        run_to_file(setup, case, 0, load(None, SMALL + overrides), out, show_progress=False)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_missing_key_is_named():
+    config = load(None, SMALL)
+    del config["setup_a"]["plant"]["screw_lead_m"]
+    with pytest.raises(ConfigError, match="'screw_lead_m' is a required property"):
+        run("A", "PD", 0, config)
+
+
+def test_failed_write_leaves_no_file(tmp_path, monkeypatch):
+    import sims.log
+
+    def broken(topic, columns):
+        raise RuntimeError("disk full")
+
+    monkeypatch.setattr(sims.log, "encode", broken)
+    with pytest.raises(RuntimeError):
+        run_to_file("A", "NC", 0, load(None, SMALL), tmp_path / "x.mcap", show_progress=False)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_cli_runs_and_reports_bad_input(tmp_path):
+    out = tmp_path / "A" / "PD" / "seed0.mcap"
+    base = [
+        sys.executable,
+        "-m",
+        "sims",
+        "run",
+        "--setup",
+        "A",
+        "--seed",
+        "0",
+        "--set",
+        "experiment.n_cycles=1",
+    ]
+    ok = subprocess.run([*base, "--case", "PD", "--out", str(out)], capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stderr
+    assert out.exists()
+    bad = subprocess.run(
+        [*base, "--case", "XD", "--out", str(tmp_path / "y.mcap")], capture_output=True, text=True
+    )
+    assert bad.returncode == 2
+    assert "case = 'XD' is not known" in bad.stderr
+    assert not (tmp_path / "y.mcap").exists()
