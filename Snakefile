@@ -1,5 +1,17 @@
-# The reproduction's table of contents. Stages live in workflow/rules/, one file each.
-from snakemake.utils import validate
+# Reproduction of "Some Improvements in Elastoplastic Friction Compensator" in simulation.
+#
+# Path scheme of results/ (every output has its log beside it, same name, suffix .log):
+#   results/runs/<setup>/<case>/seed<k>.mcap     one simulated session (sims: python -m sims run)
+#   results/peaks/<setup>/<case>/seed<k>.csv     its 1.5 s windowed force peaks (analysis.peaks)
+#   results/tables/<setup>_{peaks,summary,ttests,tracking}.csv   pooled peaks, mean ± sd, t-tests,
+#                                                and how well the experimenter tracks the markers
+#   results/figures/figNN.{png,pdf}              one figure per target (fig06, fig07, ...)
+#   results/report.html                          snakemake --report results/report.html
+#
+# Targets: all (default), fig06, fig07, tables; a smoke run: --configfile workflow/config/smoke.yaml
+from snakemake.utils import min_version, validate
+
+min_version("9.0")
 
 
 configfile: "workflow/config/default.yaml"
@@ -8,5 +20,19 @@ configfile: "workflow/config/default.yaml"
 validate(config, "workflow/schemas/config.schema.yaml")
 
 
+report: "workflow/report/workflow.rst"
+
+
+include: "workflow/rules/common.smk"
+include: "workflow/rules/simulate.smk"
+include: "workflow/rules/peaks.smk"
+include: "workflow/rules/stats.smk"
+include: "workflow/rules/figures.smk"
+
+
 rule all:
     default_target: True
+    input:
+        tables("A"),
+        figure("fig06"),
+        figure("fig07"),

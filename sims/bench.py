@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m sims.bench {compensator,setup-a}``.
+"""Benchmarks: ``python -m sims.bench {compensator,setup-a,convergence}``.
 
 Each prints its figures in one run; none of them is a test (timings vary with the machine).
 """
@@ -9,6 +9,10 @@ import argparse
 import math
 import time
 from collections.abc import Callable
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 
 def _per_call_us(fn: Callable[[int], object], n: int, repeats: int = 5) -> float:
@@ -98,16 +102,72 @@ def bench_setup_a(config_path: str | None = None) -> None:
     print(f"  run + log:               {loop_s + log_s:6.2f} s")
 
 
+def convergence_table(config: dict, cases: list[str], substeps: int) -> pd.DataFrame:
+    """Mean peak forces of every case at ``substeps`` and ``2 substeps`` physics steps a tick.
+
+    Stick-slip with quantised feedback is chaotic: any perturbation, a smaller step among them,
+    changes the trajectory window by window. So the step is judged statistically: per case and
+    direction, the change of the mean peak, and Welch's p between the two samples of windows.
+    """
+    import copy
+
+    import pandas as pd
+    from scipy import stats
+
+    from analysis.peaks import extract
+    from sims.experiment import run
+    from sims.log import to_frame
+
+    rows = []
+    for case in cases:
+        samples = {}
+        for n in (substeps, 2 * substeps):
+            cfg = copy.deepcopy(config)
+            cfg["setup_a"]["plant"]["physics_substeps"] = n
+            log = run("A", case, 0, cfg)
+            frames = {k: to_frame(log.time_s, v) for k, v in log.topics.items()}
+            samples[n] = extract(log.config, frames, cfg["experiment"]["window_s"])
+        for direction in sorted(set(samples[substeps]["direction"])):
+            a, b = (
+                samples[n].loc[samples[n]["direction"] == direction, "peak_force_n"].to_numpy()
+                for n in (substeps, 2 * substeps)
+            )
+            rows.append(
+                {
+                    "case": case,
+                    "direction": direction,
+                    f"mean_{substeps}": a.mean(),
+                    f"mean_{2 * substeps}": b.mean(),
+                    "change_pct": 100 * (b.mean() - a.mean()) / a.mean(),
+                    "p_welch": stats.ttest_ind(a, b, equal_var=False).pvalue,
+                }
+            )
+    return pd.DataFrame(rows)
+
+
+def bench_convergence(config_path: str | None = None, substeps: int | None = None) -> None:
+    """Print the convergence table of the physics step (Setup A, all Sec. 5 cases)."""
+    from sims.config import load
+
+    config = load(config_path)
+    n = substeps or config["setup_a"]["plant"]["physics_substeps"]
+    table = convergence_table(config, ["NC", "C", "CD", "P", "PD"], n)
+    print(f"Setup A: mean peak force with {n} and {2 * n} physics steps per 1 ms tick")
+    print(table.to_string(index=False, float_format=lambda x: f"{x:.3g}"))
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point of ``python -m sims.bench``."""
     parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
-    parser.add_argument("what", choices=["compensator", "setup-a"])
+    parser.add_argument("what", choices=["compensator", "setup-a", "convergence"])
     parser.add_argument("--config", default=None, help="config file (default: the workflow's)")
     args = parser.parse_args(argv)
     if args.what == "compensator":
         bench_compensator()
     elif args.what == "setup-a":
         bench_setup_a(args.config)
+    elif args.what == "convergence":
+        bench_convergence(args.config)
 
 
 if __name__ == "__main__":

@@ -182,6 +182,22 @@ def write_log(
         raise
 
 
+def to_frame(time_s: np.ndarray, columns: Mapping[str, np.ndarray]) -> pd.DataFrame:
+    """One topic's columns as :func:`read_log` returns them: indexed by ``time_s``, a field with
+    several values per message split into ``field_0``, ``field_1``, …"""
+    out: dict[str, np.ndarray] = {}
+    for field, values in columns.items():
+        values = np.asarray(values)
+        if values.ndim == 1:
+            out[field] = values
+        elif values.shape[1] == 1:
+            out[field] = values[:, 0]
+        else:
+            for j in range(values.shape[1]):
+                out[f"{field}_{j}"] = values[:, j]
+    return pd.DataFrame(out, index=pd.Index(np.asarray(time_s), name="time_s"))
+
+
 def _message_class(schema_name: str, schema_data: bytes):
     pool = descriptor_pool.DescriptorPool()
     for f in descriptor_pb2.FileDescriptorSet.FromString(schema_data).file:
@@ -239,13 +255,6 @@ def _decode(topic: str, datas: list[bytes], log_ns: np.ndarray, name: str, data:
             continue
         if not np.array_equal(values[0].astype(float), np.asarray(getattr(first, field), float)):
             raise ValueError(f"{topic}.{field}: layout check against protobuf failed")
-        if kind == "bool":
-            values = values.astype(bool)
-        if values.shape[1] == 1:
-            columns[field] = values[:, 0]
-        else:
-            for j in range(values.shape[1]):
-                columns[f"{field}_{j}"] = values[:, j]
+        columns[field] = values.astype(bool) if kind == "bool" else values
     order = np.argsort(log_ns, kind="stable")
-    index = pd.Index(log_ns[order] / 1e9, name="time_s")
-    return pd.DataFrame({k: v[order] for k, v in columns.items()}, index=index)
+    return to_frame(log_ns[order] / 1e9, {k: v[order] for k, v in columns.items()})

@@ -227,3 +227,38 @@ def test_cli_runs_and_reports_bad_input(tmp_path):
     assert bad.returncode == 2
     assert "case = 'XD' is not known" in bad.stderr
     assert not (tmp_path / "y.mcap").exists()
+
+
+@pytest.mark.slow
+def test_halving_the_physics_step_does_not_change_the_peaks():
+    """The chosen step (4 substeps, 0.25 ms): halving it changes no case's mean peak force
+    significantly (Welch p > 0.01 over 30 windows a direction), and the uncompensated case,
+    which is not chaotic, by less than 1 %."""
+    from sims.bench import convergence_table
+
+    table = convergence_table(load(), ["NC", "C", "CD", "P", "PD"], 4)
+    assert (table["p_welch"] > 0.01).all(), table
+    assert (table.loc[table["case"] == "NC", "change_pct"].abs() < 1.0).all(), table
+
+
+@pytest.mark.parametrize("case", ["C", "P"])
+def test_static_state_stable_with_end_effector_held(params, case):
+    """K < K_b: with the end-effector stuck, the compensator's negative-spring feedback on the motor
+    mass (net K_b − K > 0) leaves the static state stable: a kick settles and f stops changing."""
+    from sims.experiment import setup_a_compensator
+
+    plant = SetupA(params)
+    try:
+        plant.set_coulomb_friction(1e4)
+        comp = setup_a_compensator(load(), params, case)
+        plant.reset(12e-6, 0.0)
+        comp.reset([0.0])
+        fs, static = [], []
+        for k in range(2000):
+            fs.append(comp.step([plant.encoder_m()], k * 1e-3)[0])
+            static.append(comp.static[0])
+            plant.advance(fs[-1], 0.0)
+    finally:
+        plant.close()
+    assert all(static[1000:])
+    assert np.ptp(fs[1000:]) < 1e-6

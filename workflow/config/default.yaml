@@ -10,6 +10,9 @@ experiment:
   n_cycles: 30                # Sec. 5.1: 30 cycles of square-wave-like motion
   window_s: 1.5               # Sec. 5.1: peaks over constant 1.5 s intervals (one metronome beat)
 
+figures:
+  fig06_first_window: 30      # chosen: Fig. 6's "typical cycle" is the one starting at beat 30, mid-session
+
 setup_a:
   plant:
     motor_rotor_inertia_kg_m2: 2.0e-5    # chosen: 200 W AC servo rotors are 0.14–0.26e-4 kg m² (issue #3); mid-range

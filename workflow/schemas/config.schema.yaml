@@ -4,7 +4,7 @@ description: >
   beside it in workflow/config/default.yaml.
 type: object
 additionalProperties: false
-required: [seeds, cases, control_period_s, experiment, setup_a, hand]
+required: [control_period_s, experiment, setup_a, hand]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -43,6 +43,18 @@ properties:
         description: (s) Length of the window after each beat over which a force peak is taken (Sec. 5.1).
         $ref: "#/$defs/positive"
         default: 1.5
+
+  figures:
+    description: Settings of the figures only (they never rerun a simulation).
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      fig06_first_window:
+        description: Index of the beat that starts the cycle Fig. 6 shows (a cycle is two windows).
+        type: integer
+        minimum: 0
+        default: 30
 
   setup_a:
     description: Setup A, the belt-driven ball-screw stage.

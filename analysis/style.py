@@ -1,0 +1,37 @@
+"""The figures' shared look: one matplotlib style file (``figures.mplstyle`` beside this module)."""
+
+from __future__ import annotations
+
+from importlib import resources
+
+import matplotlib
+
+matplotlib.use("agg")
+
+import matplotlib.pyplot as plt
+
+#: One colour per case, the same in every figure.
+CASE_COLORS = {
+    "NC": "#7f7f7f",
+    "C": "#d62728",
+    "CD": "#ff7f0e",
+    "P": "#1f77b4",
+    "PD": "#2ca02c",
+    "alpha_N": "#9467bd",
+    "alpha_H": "#8c564b",
+    "algFC2": "#17becf",
+}
+
+
+def use() -> None:
+    """Apply the shared style."""
+    with resources.as_file(resources.files("analysis") / "figures.mplstyle") as path:
+        plt.style.use(str(path))
+
+
+def save(fig: plt.Figure, png: str, pdf: str | None = None) -> None:
+    """Save a figure as PNG (and PDF) and close it."""
+    fig.savefig(png)
+    if pdf:
+        fig.savefig(pdf)
+    plt.close(fig)

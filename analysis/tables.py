@@ -1,0 +1,33 @@
+"""The workflow's tables: pooled peaks, their summary, the t-tests and the tracking, as CSV."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import pandas as pd
+
+from analysis.stats import compare, summarize
+
+__all__ = ["TRACKING", "make_tables"]
+
+#: The tracking metrics of analysis.peaks, summarised in the tracking table.
+TRACKING = ["peak_velocity_m_per_s", "end_error_m", "overshoot_m"]
+
+
+def make_tables(
+    peak_csvs: Sequence[str], peaks_out: str, summary_out: str, ttests_out: str, tracking_out: str
+) -> None:
+    """Pool per-run peak tables; write the pooled table, the force summary, the t-tests and the
+    tracking summary (mean and sd of each tracking metric per case and direction)."""
+    peaks = pd.concat([pd.read_csv(p) for p in peak_csvs], ignore_index=True)
+    peaks.to_csv(peaks_out, index=False)
+    summarize(peaks).to_csv(summary_out, index=False, float_format="%.6g")
+    compare(peaks).to_csv(ttests_out, index=False, float_format="%.6g")
+    keys = ["setup", "case", "direction"]
+    tracking = summarize(peaks, TRACKING[0])[[*keys, "n"]]
+    for metric in TRACKING:
+        s = summarize(peaks, metric).rename(
+            columns={"mean": f"{metric}_mean", "sd": f"{metric}_sd"}
+        )
+        tracking = tracking.merge(s.drop(columns="n"), on=keys)
+    tracking.to_csv(tracking_out, index=False, float_format="%.6g")

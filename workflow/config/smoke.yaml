@@ -1,0 +1,5 @@
+# A smoke run of the whole DAG for CI: few cycles, everything else as the default.
+experiment:
+  n_cycles: 3
+figures:
+  fig06_first_window: 2

@@ -1,0 +1,28 @@
+rule fig06:
+    """Fig. 6: one typical cycle of Setup A for the five cases."""
+    input:
+        first_seed_runs("A"),
+    output:
+        png=report("results/figures/fig06.png", caption="../report/fig06.rst", category="Setup A"),
+        pdf="results/figures/fig06.pdf",
+    log:
+        "results/figures/fig06.log",
+    params:
+        first_window=config["figures"]["fig06_first_window"],
+        window_s=config["experiment"]["window_s"],
+    script:
+        "../scripts/fig06.py"
+
+
+rule fig07:
+    """Fig. 7: mean ± sd of the peak force per case and direction, Setup A, with t-test marks."""
+    input:
+        summary="results/tables/A_summary.csv",
+        ttests="results/tables/A_ttests.csv",
+    output:
+        png=report("results/figures/fig07.png", caption="../report/fig07.rst", category="Setup A"),
+        pdf="results/figures/fig07.pdf",
+    log:
+        "results/figures/fig07.log",
+    script:
+        "../scripts/fig07.py"

@@ -1,0 +1,19 @@
+rule stats:
+    """Pooled peaks, mean ± sd per case and direction, and t-tests between cases (analysis.stats)."""
+    input:
+        peak_tables,
+    output:
+        peaks="results/tables/{setup}_peaks.csv",
+        summary=report("results/tables/{setup}_summary.csv", caption="../report/summary.rst", category="Tables"),
+        ttests=report("results/tables/{setup}_ttests.csv", caption="../report/ttests.rst", category="Tables"),
+        tracking=report("results/tables/{setup}_tracking.csv", caption="../report/tracking.rst", category="Tables"),
+    log:
+        "results/tables/{setup}_stats.log",
+    script:
+        "../scripts/stats.py"
+
+
+rule tables:
+    """Every setup's tables."""
+    input:
+        tables("A"),
