@@ -8,7 +8,7 @@
 #   results/figures/figNN.{png,pdf}              one figure per target (fig06, fig07, ...)
 #   results/report.html                          snakemake --report results/report.html
 #
-# Targets: all (default), fig06, fig07, tables; a smoke run: --configfile workflow/config/smoke.yaml
+# Targets: all (default), fig06, fig07, fig08, fig09, tables; a smoke run: --configfile workflow/config/smoke.yaml
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -34,5 +34,8 @@ rule all:
     default_target: True
     input:
         tables("A"),
+        tables("B"),
         figure("fig06"),
         figure("fig07"),
+        figure("fig08"),
+        figure("fig09"),

@@ -24,7 +24,14 @@ def cycle(
     """
     from sims.log import read_log
 
-    config, frames = read_log(path, ["/hand", "/force_sensor", "/truth", "/compensator"])
+    # Only the cycle's chunks are read: the beats are where the plan put them (1/f apart after
+    # the lead-in), so a margin of 10 ms either side is enough.
+    config, _ = read_log(path, [], 0.0, 1e-9)
+    hand_cfg = config["config"]["hand"]
+    beat0 = hand_cfg["lead_in_s"] + first_window / hand_cfg["metronome_hz"]
+    beat1 = hand_cfg["lead_in_s"] + (first_window + n_windows - 1) / hand_cfg["metronome_hz"]
+    topics = ["/hand", "/force_sensor", "/truth", "/compensator"]
+    config, frames = read_log(path, topics, beat0 - 0.01, beat1 + window_s + 0.01)
     hand = frames["/hand"]
     t = hand.index.to_numpy()
     beat = hand["beat_index"].to_numpy()

@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m sims.bench {compensator,setup-a,convergence}``.
+"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b,convergence}``.
 
 Each prints its figures in one run; none of them is a test (timings vary with the machine).
 """
@@ -62,37 +62,37 @@ def bench_compensator(n_steps: int = 200_000) -> None:
             print(f"{name} step, {n_joints} joint(s): {us:.2f} µs")
 
 
-def bench_setup_a(config_path: str | None = None) -> None:
-    """Print the wall time of one Sec. 5.1 run on Setup A, its real-time factor, the ratio of the
+def bench_setup(setup: str, config_path: str | None = None) -> None:
+    """Print the wall time of one Sec. 5 run on a setup, its real-time factor, the ratio of the
     closed loop to bare ``stepSimulation`` calls, and what writing the log adds."""
     import tempfile
 
     import pybullet as pb
 
     from sims.config import load
-    from sims.experiment import experimenter_params, run, setup_a_params
+    from sims.experiment import SETUPS, experimenter_params, run
     from sims.log import write_log
-    from sims.setup_a import SetupA
 
     config = load(config_path)
-    params = setup_a_params(config)
-    simulated_s = experimenter_params(config).session_s
+    simulated_s = experimenter_params(config, setup).session_s
     t0 = time.perf_counter()
-    log = run("A", "PD", 0, config)
+    log = run(setup, "PD", 0, config)
     loop_s = time.perf_counter() - t0
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         write_log(f"{tmp}/bench.mcap", log.config, log.time_s, log.topics)
         log_s = time.perf_counter() - t0
-    n_steps = len(log.time_s) * params.physics_substeps
-    plant = SetupA(params)
+    # The bare reference: the same plant, built as the run builds it, stepped with no loop around.
+    session = SETUPS[setup](config, "PD", 0)
+    plant = session.plant
+    n_steps = len(log.time_s) * plant.params.physics_substeps
     step, cid = pb.stepSimulation, plant.client
     t0 = time.perf_counter()
     for _ in range(n_steps):
         step(physicsClientId=cid)
     bare_s = time.perf_counter() - t0
     plant.close()
-    print(f"Setup A, case PD, {simulated_s:.1f} s simulated, {n_steps} physics steps")
+    print(f"Setup {setup}, case PD, {simulated_s:.1f} s simulated, {n_steps} physics steps")
     print(
         f"  closed-loop run:         {loop_s:6.2f} s wall "
         f"(real-time factor {simulated_s / loop_s:.1f})"
@@ -102,7 +102,9 @@ def bench_setup_a(config_path: str | None = None) -> None:
     print(f"  run + log:               {loop_s + log_s:6.2f} s")
 
 
-def convergence_table(config: dict, cases: list[str], substeps: int) -> pd.DataFrame:
+def convergence_table(
+    config: dict, cases: list[str], substeps: int, setup: str = "A"
+) -> pd.DataFrame:
     """Mean peak forces of every case at ``substeps`` and ``2 substeps`` physics steps a tick.
 
     Stick-slip with quantised feedback is chaotic: any perturbation, a smaller step among them,
@@ -123,8 +125,8 @@ def convergence_table(config: dict, cases: list[str], substeps: int) -> pd.DataF
         samples = {}
         for n in (substeps, 2 * substeps):
             cfg = copy.deepcopy(config)
-            cfg["setup_a"]["plant"]["physics_substeps"] = n
-            log = run("A", case, 0, cfg)
+            cfg[f"setup_{setup.lower()}"]["plant"]["physics_substeps"] = n
+            log = run(setup, case, 0, cfg)
             frames = {k: to_frame(log.time_s, v) for k, v in log.topics.items()}
             samples[n] = extract(log.config, frames, cfg["experiment"]["window_s"])
         for direction in sorted(set(samples[substeps]["direction"])):
@@ -145,29 +147,30 @@ def convergence_table(config: dict, cases: list[str], substeps: int) -> pd.DataF
     return pd.DataFrame(rows)
 
 
-def bench_convergence(config_path: str | None = None, substeps: int | None = None) -> None:
-    """Print the convergence table of the physics step (Setup A, all Sec. 5 cases)."""
+def bench_convergence(setup: str, config_path: str | None = None) -> None:
+    """Print the convergence table of the physics step (one setup, all Sec. 5 cases)."""
     from sims.config import load
 
     config = load(config_path)
-    n = substeps or config["setup_a"]["plant"]["physics_substeps"]
-    table = convergence_table(config, ["NC", "C", "CD", "P", "PD"], n)
-    print(f"Setup A: mean peak force with {n} and {2 * n} physics steps per 1 ms tick")
+    n = config[f"setup_{setup.lower()}"]["plant"]["physics_substeps"]
+    table = convergence_table(config, ["NC", "C", "CD", "P", "PD"], n, setup)
+    print(f"Setup {setup}: mean peak force with {n} and {2 * n} physics steps per 1 ms tick")
     print(table.to_string(index=False, float_format=lambda x: f"{x:.3g}"))
 
 
 def main(argv: list[str] | None = None) -> None:
     """Entry point of ``python -m sims.bench``."""
     parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
-    parser.add_argument("what", choices=["compensator", "setup-a", "convergence"])
+    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b", "convergence"])
     parser.add_argument("--config", default=None, help="config file (default: the workflow's)")
+    parser.add_argument("--setup", default="A", choices=["A", "B"], help="for convergence")
     args = parser.parse_args(argv)
     if args.what == "compensator":
         bench_compensator()
-    elif args.what == "setup-a":
-        bench_setup_a(args.config)
+    elif args.what in ("setup-a", "setup-b"):
+        bench_setup(args.what[-1].upper(), args.config)
     elif args.what == "convergence":
-        bench_convergence(args.config)
+        bench_convergence(args.setup, args.config)
 
 
 if __name__ == "__main__":

@@ -19,6 +19,7 @@ import numpy as np
 
 from sims.compensator import (
     CASES,
+    Compensator,
     CompensatorSettings,
     FrictionLaw,
     PiecewiseLinear,
@@ -26,9 +27,10 @@ from sims.compensator import (
     build_compensator,
 )
 from sims.config import ConfigError, validate
-from sims.hand import Experimenter, ExperimenterParams, plan_session
+from sims.hand import Experimenter, ExperimenterParams, SessionPlan, plan_session
 from sims.log import write_log
 from sims.setup_a import SetupA, SetupAParams
+from sims.setup_b import SetupB, SetupBParams
 
 __all__ = ["SETUPS", "RunLog", "run", "run_to_file"]
 
@@ -75,121 +77,188 @@ def setup_a_params(config: Mapping) -> SetupAParams:
     return SetupAParams(**config["setup_a"]["plant"], control_period_s=config["control_period_s"])
 
 
-def experimenter_params(config: Mapping) -> ExperimenterParams:
-    """The experimenter of the Sec. 5 experiment (two movements a cycle)."""
-    return ExperimenterParams(**config["hand"], n_movements=2 * config["experiment"]["n_cycles"])
+def setup_b_params(config: Mapping) -> SetupBParams:
+    """Setup B's plant parameters from a validated config."""
+    plant = {
+        k: tuple(v) if isinstance(v, list) else v for k, v in config["setup_b"]["plant"].items()
+    }
+    return SetupBParams(**plant, control_period_s=config["control_period_s"])
 
 
-def setup_a_compensator(config: Mapping, plant: SetupAParams, case: str):
+#: Movements per cycle: Setup A goes there and back, Setup B round a square.
+MOVES_PER_CYCLE = {"A": 2, "B": 4}
+
+
+def experimenter_params(config: Mapping, setup: str = "A") -> ExperimenterParams:
+    """The experimenter of the Sec. 5 experiment on ``setup``."""
+    n = MOVES_PER_CYCLE[setup] * config["experiment"]["n_cycles"]
+    return ExperimenterParams(**config["hand"], n_movements=n)
+
+
+def _settings(c: Mapping, s6: Mapping, laws: tuple[FrictionLaw, ...], T: float, v_w: float):
+    n = len(laws)
+    settings = CompensatorSettings(
+        stiffness=(c["stiffness"],) * n,
+        friction=laws,
+        alpha_per_s=(c["alpha_per_s"],) * n,
+        dither_ratio=(c["dither_ratio"],) * n,
+        dither_frequency_rad_per_s=c["dither_frequency_rad_per_s"],
+        time_step_s=T,
+    )
+    sec6 = Sec6Settings(
+        alpha_nominal_per_s=(s6["alpha_nominal_per_s"],) * n,
+        alpha_high_per_s=(s6["alpha_high_per_s"],) * n,
+        rate_w=s6["rate_w"],
+        velocity_threshold=(v_w,) * n,
+        dither_ratio=(s6["dither_ratio"],) * n,
+    )
+    return settings, sec6
+
+
+def setup_a_compensator(config: Mapping, plant: SetupAParams, case: str) -> Compensator:
     """The compensator of ``case`` on Setup A, with the plant's true friction (friction_source)."""
-    c = config["setup_a"]["compensator"]
+    c = dict(config["setup_a"]["compensator"])
+    c["stiffness"] = c["stiffness_n_per_m"]
+    s6 = config["setup_a"]["sec6"]
     law = FrictionLaw(
         plant.friction_positive_n,
         plant.friction_negative_n,
         PiecewiseLinear.linear(plant.viscous_friction_n_s_per_m),
     )
-    settings = CompensatorSettings(
-        stiffness=(c["stiffness_n_per_m"],),
-        friction=(law,),
-        alpha_per_s=(c["alpha_per_s"],),
-        dither_ratio=(c["dither_ratio"],),
-        dither_frequency_rad_per_s=c["dither_frequency_rad_per_s"],
-        time_step_s=config["control_period_s"],
-    )
-    s6 = config["setup_a"]["sec6"]
-    sec6 = Sec6Settings(
-        alpha_nominal_per_s=(s6["alpha_nominal_per_s"],),
-        alpha_high_per_s=(s6["alpha_high_per_s"],),
-        rate_w=s6["rate_w"],
-        velocity_threshold=(s6["velocity_threshold_m_per_s"],),
-        dither_ratio=(s6["dither_ratio"],),
+    settings, sec6 = _settings(
+        c, s6, (law,), config["control_period_s"], s6["velocity_threshold_m_per_s"]
     )
     return build_compensator(case, settings, sec6)
 
 
-def run_setup_a(
-    config: Mapping, case: str, seed: int, progress: Progress | None = None
-) -> tuple[np.ndarray, dict[str, dict[str, np.ndarray]]]:
+def setup_b_compensator(config: Mapping, plant: SetupBParams, case: str) -> Compensator:
+    """Three independent compensators on Setup B (Sec. 5.2), with the plant's true friction."""
+    c = dict(config["setup_b"]["compensator"])
+    c["stiffness"] = c["stiffness_nm_per_rad"]
+    s6 = config["setup_b"]["sec6"]
+    laws = tuple(
+        FrictionLaw(f, f, PiecewiseLinear.linear(v))
+        for f, v in zip(plant.friction_nm, plant.viscous_friction_nm_s_per_rad, strict=True)
+    )
+    settings, sec6 = _settings(
+        c, s6, laws, config["control_period_s"], s6["velocity_threshold_rad_per_s"]
+    )
+    return build_compensator(case, settings, sec6)
+
+
+@dataclass
+class Session:
+    """What one closed-loop run needs: the plant, the compensator, the experimenter and its plan.
+
+    ``weight_support_n`` is the force with which the experimenter carries its own hand's weight
+    (applied at the grip, not felt at the sensor).
+    """
+
+    plant: SetupA | SetupB
+    compensator: Compensator
+    hand: Experimenter
+    plan: SessionPlan
+    weight_support_n: list[float]
+
+
+def build_setup_a(config: Mapping, case: str, seed: int) -> Session:
     """Sec. 5.1 on Setup A: 2 n_cycles movements between two markers, one per beat."""
     params = setup_a_params(config)
-    hand_params = experimenter_params(config)
-    T = config["control_period_s"]
+    hand_params = experimenter_params(config, "A")
     rng = np.random.default_rng(seed)
     stroke = config["setup_a"]["experiment"]["stroke_m"]
     n_moves = hand_params.n_movements
     markers = (stroke * (np.arange(n_moves + 1) % 2))[:, None]  # 0, A, 0, A, ...
-    plan = plan_session(hand_params, markers, rng, T)
-
+    plan = plan_session(hand_params, markers, rng, config["control_period_s"])
     m_h = hand_params.hand_mass_kg
+    comp = setup_a_compensator(config, params, case)
     plant = SetupA(params, extra_end_effector_mass_kg=m_h)
+    # The experimenter has learned the mass it moves: motor side, end-effector and its own hand.
+    hand = Experimenter(hand_params, plan, params.motor_mass_kg + params.end_effector_mass_kg + m_h)
+    support = m_h * params.gravity_m_per_s2 * math.sin(params.incline_rad)
+    return Session(plant, comp, hand, plan, [support])
+
+
+def build_setup_b(config: Mapping, case: str, seed: int) -> Session:
+    """Sec. 5.2 on Setup B: 4 n_cycles movements round a square in the horizontal plane."""
+    params = setup_b_params(config)
+    hand_params = experimenter_params(config, "B")
+    exp = config["setup_b"]["experiment"]
+    side = exp["square_side_m"]
+    corner = np.asarray(exp["first_corner_m"], dtype=float)
+    square = corner + side * np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])  # +x +y -x -y
+    markers = square[np.arange(hand_params.n_movements + 1) % 4]
+    rng = np.random.default_rng(seed)
+    plan = plan_session(hand_params, markers, rng, config["control_period_s"])
+    m_h = hand_params.hand_mass_kg
+    comp = setup_b_compensator(config, params, case)
+    plant = SetupB(params, extra_grip_mass_kg=m_h)
     try:
-        comp = setup_a_compensator(config, params, case)
-        # The experimenter carries the weight of its own hand on the incline (it is not felt at
-        # the sensor) and has learned the mass it moves: motor side, end-effector and hand.
-        weight_support_n = m_h * params.gravity_m_per_s2 * math.sin(params.incline_rad)
-        hand = Experimenter(
-            hand_params, plan, params.motor_mass_kg + params.end_effector_mass_kg + m_h
-        )
-        n_ticks = len(plan.time_s)
-        comp.reset([plant.encoder_m()])
-        rows = []
-        append = rows.append
-        step, drive, sensor, advance = comp.step, hand.drive, hand.sensor, plant.advance
-        encoder, xe_of, ve_of = (
-            plant.encoder_m,
-            plant.end_effector_position_m,
-            plant.end_effector_velocity_m_per_s,
-        )
-        belt_of, friction_of, xm_of = (
-            plant.belt_force_n,
-            plant.friction_force_n,
-            plant.motor_position_m,
-        )
-        drive_prev, ve_prev = 0.0, 0.0
-        every = max(1, round(1.0 / T))
-        for k in range(n_ticks):
-            t = k * T
-            p = encoder()
-            f = step([p], t)[0]
-            xe, ve = xe_of(), ve_of()
-            d = drive(k, [xe], [ve])[0]
-            fe = sensor([drive_prev], [ve_prev], [ve])[0] if k else 0.0
-            append(
-                (
-                    p,
-                    f,
-                    comp.f_m[0],
-                    comp.f_d[0],
-                    comp.f_phi[0],
-                    comp.q[0],
-                    comp.alpha[0],
-                    comp.w[0],
-                    comp.static[0],
-                    fe,
-                    xe,
-                    ve,
-                    belt_of(),
-                    friction_of(),
-                    xm_of(),
-                )
-            )
-            advance(f, d + weight_support_n)
-            drive_prev, ve_prev = d, ve
-            if progress is not None and k % every == 0:
-                progress.update(t)
-    finally:
+        q0 = plant.inverse_kinematics(markers[0], exp["initial_guess_rad"])
+        plant.reset(q0)
+        plant.preload_gravity()
+        # The learned inertia: the arm's Cartesian inertia at the start (rotors in) and the hand.
+        ff = plant.cartesian_inertia_kg(q0) + m_h * np.eye(3)
+    except BaseException:
         plant.close()
+        raise
+    hand = Experimenter(hand_params, plan, ff)
+    return Session(plant, comp, hand, plan, [0.0, 0.0, m_h * params.gravity_m_per_s2])
+
+
+def closed_loop(
+    session: Session, period_s: float, progress: Progress | None = None
+) -> dict[str, dict[str, np.ndarray]]:
+    """Run a session tick by tick; return its topics' columns (see :data:`sims.log.TOPICS`).
+
+    Per tick: read the encoders, step the compensator, add the controller's own terms (gravity
+    compensation), read the grip, step the experimenter, log, then hold it all for one period.
+    """
+    plant, comp, hand, plan = session.plant, session.compensator, session.hand, session.plan
+    nj, na = plant.n_joints, plant.n_axes
+    support = session.weight_support_n
+    rows = []
+    append = rows.append
+    step, drive, sensor = comp.step, hand.drive, hand.sensor
+    encoder, actuation, grip, truth, apply = (
+        plant.encoder_reading,
+        plant.actuation,
+        plant.grip_state,
+        plant.truth,
+        plant.apply,
+    )
+    comp.reset(encoder())
+    d_prev, v_prev, zeros = [0.0] * na, [0.0] * na, [0.0] * na
+    every = max(1, round(1.0 / period_s))
+    for k in range(len(plan.time_s)):
+        t = k * period_s
+        p = encoder()
+        f = step(p, t)
+        u = actuation(f, p)
+        x, v = grip()
+        d = drive(k, x, v)
+        fe = sensor(d_prev, v_prev, v) if k else zeros
+        tr, fr, xm = truth()
+        append(
+            (
+                *p, *f, *comp.f_m, *comp.f_d, *comp.f_phi, *comp.q, *comp.alpha, *comp.w,
+                *comp.static, *fe, *x, *v, *tr, *fr, *xm, *u,
+            )
+        )  # fmt: skip
+        apply(u, [d[j] + support[j] for j in range(na)])
+        d_prev, v_prev = d, v
+        if progress is not None and k % every == 0:
+            progress.update(t)
     a = np.array(rows, dtype=float)
-    col = {
-        name: a[:, i]
-        for i, name in enumerate(
-            [
-                *("p", "f", "f_m", "f_d", "f_phi", "q", "alpha", "w", "static"),
-                *("fe", "xe", "ve", "belt", "friction", "xm"),
-            ]
-        )
-    }
-    topics = {
+    widths = [("p", nj)] + [
+        (n, nj) for n in ("f", "f_m", "f_d", "f_phi", "q", "alpha", "w", "static")
+    ]
+    widths += [("fe", na), ("x", na), ("v", na), ("tr", nj), ("fr", nj), ("xm", nj), ("u", nj)]
+    col, i = {}, 0
+    for name, width in widths:
+        col[name] = a[:, i : i + width]
+        i += width
+    return {
         "/encoder": {"position": col["p"]},
         "/compensator": {
             "f": col["f"],
@@ -204,18 +273,18 @@ def run_setup_a(
         "/force_sensor": {"force": col["fe"]},
         "/hand": {"planned_position": plan.position, "beat_index": plan.beat_index},
         "/truth": {
-            "end_effector_position": col["xe"],
-            "end_effector_velocity": col["ve"],
-            "transmission_force": col["belt"],
-            "friction_force": col["friction"],
+            "end_effector_position": col["x"],
+            "end_effector_velocity": col["v"],
+            "transmission_force": col["tr"],
+            "friction_force": col["fr"],
             "motor_position": col["xm"],
+            "actuator_force": col["u"],
         },
     }
-    return plan.time_s, topics
 
 
-#: Setup name → its Sec. 5 experiment.
-SETUPS: dict[str, Callable[..., tuple[np.ndarray, dict]]] = {"A": run_setup_a}
+#: Setup name → the builder of its Sec. 5 session.
+SETUPS: dict[str, Callable[[Mapping, str, int], Session]] = {"A": build_setup_a, "B": build_setup_b}
 
 
 def run(
@@ -229,7 +298,12 @@ def run(
         raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}")
     if not (isinstance(seed, int) and seed >= 0):
         raise ConfigError(f"seed = {seed!r} is not allowed: it must be an integer ≥ 0")
-    time_s, topics = SETUPS[setup](config, case, seed, progress)
+    session = SETUPS[setup](config, case, seed)
+    try:
+        topics = closed_loop(session, config["control_period_s"], progress)
+    finally:
+        session.plant.close()
+    time_s = session.plan.time_s
     message = {
         "setup": setup,
         "case": case,
@@ -246,7 +320,7 @@ def run_to_file(
     """Run one session and write its MCAP log to ``out`` (atomically)."""
     progress = None
     if show_progress:
-        total = experimenter_params(config).session_s
+        total = experimenter_params(config, setup).session_s if setup in SETUPS else 0.0
         progress = Progress(f"{setup}/{case}/seed{seed}", total)
     log = run(setup, case, seed, config, progress)
     if progress is not None:

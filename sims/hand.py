@@ -14,8 +14,9 @@ endpoint stiffness and damping of the arm (Mussa-Ivaldi et al. 1985; Tsuji et al
 visual correction: while behind the plan the experimenter pushes harder, at a rate proportional to
 the error; once past it, that extra push is also released with τ_v (anti-windup). K_v is bounded by
 stability with the device's inertia alone: for a frictionless device of mass m the loop
-m s³ + B_h s² + K_h s + K_v is stable only for K_v < B_h K_h / m; the default keeps a margin of 3,
-and with it the same hand stops both a frictionless and an uncompensated device at the marker.
+m s³ + B_h s² + K_h s + K_v is stable only for K_v < B_h K_h / m; the defaults keep a margin of at
+least 5 on either setup, and with them the same hand stops both a frictionless and an uncompensated
+device at the marker.
 
 The hand's mass m_h moves rigidly with the grip; the experimenter also carries its own weight on an
 inclined stage. The force sensor between hand and grip then reads
@@ -193,15 +194,20 @@ class Experimenter:
     plan
         The session's plan (:func:`plan_session`).
     feedforward_mass_kg
-        m_ff, the learned mass of what the hand moves (the device's moving mass plus the hand's).
+        m_ff, the learned inertia of what the hand moves (the device's plus the hand's): a mass,
+        or a (d, d) Cartesian inertia matrix.
     """
 
-    def __init__(self, params: ExperimenterParams, plan: SessionPlan, feedforward_mass_kg: float):
+    def __init__(
+        self, params: ExperimenterParams, plan: SessionPlan, feedforward_mass_kg: float | np.ndarray
+    ):
         self.params = params
         self.plan = plan
         self._x = plan.position.tolist()
         self._v = plan.velocity.tolist()
-        self._ff = (feedforward_mass_kg * plan.acceleration).tolist()
+        m_ff = np.asarray(feedforward_mass_kg, dtype=float)
+        ff = m_ff * plan.acceleration if m_ff.ndim == 0 else plan.acceleration @ m_ff.T
+        self._ff = ff.tolist()
         self._dim = plan.position.shape[1]
         dt = float(plan.time_s[1] - plan.time_s[0])
         self._dt = dt

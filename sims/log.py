@@ -12,7 +12,8 @@ Foxglove app opens and plots them; every per-joint or per-axis quantity is a rep
 ``/hand``               ``planned_position`` per axis (m), ``beat_index`` (−1 in the lead-in)
 ``/truth``              ``end_effector_position``, ``end_effector_velocity`` per axis,
                         ``transmission_force`` and ``friction_force`` per joint,
-                        ``motor_position`` per joint (unquantised)
+                        ``motor_position`` per joint (unquantised), ``actuator_force``
+                        per joint (f plus the controller's gravity compensation)
 ======================  =========================================================================
 
 Writing uses the Foxglove SDK's MCAP writer (Rust; zstd chunks), about four times cheaper per
@@ -63,6 +64,7 @@ TOPICS: dict[str, tuple[str, tuple[tuple[str, str], ...]]] = {
             ("transmission_force", "double"),
             ("friction_force", "double"),
             ("motor_position", "double"),
+            ("actuator_force", "double"),
         ),
     ),
 }
@@ -206,12 +208,17 @@ def _message_class(schema_name: str, schema_data: bytes):
 
 
 def read_log(
-    path: str | os.PathLike, topics: list[str] | None = None
+    path: str | os.PathLike,
+    topics: list[str] | None = None,
+    start_s: float | None = None,
+    end_s: float | None = None,
 ) -> tuple[dict, dict[str, pd.DataFrame]]:
     """Read a run's log: its ``/config`` and a DataFrame per topic.
 
     Each DataFrame is indexed by ``time_s``; a field with several values per message becomes
     columns ``field_0``, ``field_1``, … (a single value: ``field``). CRCs are validated.
+    ``start_s`` and ``end_s`` limit the messages to [start_s, end_s) of simulated time, reading
+    only the chunks that overlap it (the ``/config`` message is always read).
     """
     from mcap.reader import make_reader
 
@@ -220,9 +227,17 @@ def read_log(
     raw: dict[str, list[bytes]] = {}
     times: dict[str, list[int]] = {}
     schemas: dict[str, tuple[str, bytes]] = {}
+    start = None if start_s is None else round(start_s * 1e9)
+    end = None if end_s is None else round(end_s * 1e9)
     with open(path, "rb") as f:
         reader = make_reader(f, validate_crcs=True)
-        for schema, channel, message in reader.iter_messages(topics=wanted, log_time_order=False):
+        if start is not None:
+            for _, _, message in reader.iter_messages(topics=["/config"], log_time_order=False):
+                config = json.loads(message.data)
+        messages = reader.iter_messages(
+            topics=wanted, start_time=start, end_time=end, log_time_order=False
+        )
+        for schema, channel, message in messages:
             if channel.topic == "/config":
                 config = json.loads(message.data)
                 continue
@@ -237,6 +252,13 @@ def read_log(
 
 def _decode(topic: str, datas: list[bytes], log_ns: np.ndarray, name: str, data: bytes):
     cls = _message_class(name, data)
+    logged = [f.name for f in cls.DESCRIPTOR.fields]
+    expected = [field for field, _ in TOPICS[topic][1]]
+    if logged != expected:
+        raise ValueError(
+            f"{topic} has fields {logged}, this package writes {expected}: the log comes from "
+            "another version of the package; run the simulation again"
+        )
     first = cls.FromString(datas[0])
     counts = {
         field: len(getattr(first, field)) for field, kind in TOPICS[topic][1] if kind != "sfixed32"

@@ -281,3 +281,27 @@ class SetupA:
         """
         _, ve, _, motor = self._state[1]
         return motor - self.params.viscous_friction_n_s_per_m * ve
+
+    # -- the closed loop's interface (sims.experiment) -------------------------------------------
+    n_axes = 1
+
+    def encoder_reading(self) -> list[float]:
+        """The encoder, as a one-joint list."""
+        return [self.encoder_m()]
+
+    def actuation(self, f: list[float], p: list[float]) -> list[float]:
+        """The actuator force is the compensator's (no gravity acts along the motor's axis)."""
+        return f
+
+    def grip_state(self) -> tuple[list[float], list[float]]:
+        """The grip's (end-effector's) position and velocity along the stage."""
+        s = self._state[1]
+        return [s[0]], [s[1]]
+
+    def truth(self) -> tuple[list[float], list[float], list[float]]:
+        """Belt force, friction force and (unquantised) motor position."""
+        return [self.belt_force_n()], [self.friction_force_n()], [self.motor_position_m()]
+
+    def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
+        """Advance one control period with this actuator force and this force at the grip."""
+        self.advance(actuation[0], grip_force_n[0])

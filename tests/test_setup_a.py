@@ -162,7 +162,8 @@ def test_log_is_valid_mcap_with_every_topic(tmp_path):
         decoded.static[0],
     ]
     np.testing.assert_array_equal(
-        frames["/truth"]["end_effector_position"], log.topics["/truth"]["end_effector_position"]
+        frames["/truth"]["end_effector_position"],
+        log.topics["/truth"]["end_effector_position"][:, 0],
     )
     assert frames["/encoder"].index[1] == pytest.approx(1e-3)
 

@@ -35,16 +35,17 @@ def smoke(tmp_path_factory):
 
 
 def test_every_target_exists(smoke):
-    for name in ["fig06", "fig07"]:
+    for name in ["fig06", "fig07", "fig08", "fig09"]:
         for ext in ("png", "pdf"):
             path = smoke / "figures" / f"{name}.{ext}"
             assert path.stat().st_size > 10_000, path
         assert (smoke / "figures" / f"{name}.log").exists()
     assert (smoke / "figures" / "fig06.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (smoke / "report.html").stat().st_size > 100_000
-    for case in ["NC", "C", "CD", "P", "PD"]:
-        assert (smoke / "runs" / "A" / case / "seed0.mcap").exists()
-        assert (smoke / "runs" / "A" / case / "seed0.log").exists()
+    for setup in "AB":
+        for case in ["NC", "C", "CD", "P", "PD"]:
+            assert (smoke / "runs" / setup / case / "seed0.mcap").exists()
+            assert (smoke / "runs" / setup / case / "seed0.log").exists()
 
 
 def test_tables_have_the_expected_rows(smoke):
@@ -56,6 +57,11 @@ def test_tables_have_the_expected_rows(smoke):
     assert len(ttests) == 10 * 2  # every pair of five cases, in each direction
     peaks = pd.read_csv(smoke / "tables" / "A_peaks.csv")
     assert len(peaks) == 5 * 6 and peaks["peak_force_n"].notna().all()
+    summary_b = pd.read_csv(smoke / "tables" / "B_summary.csv")
+    assert len(summary_b) == 5 * 4  # five cases, four directions round the square
+    assert set(summary_b["direction"]) == {"+x", "+y", "-x", "-y"}
+    assert set(summary_b["n"]) == {3}
+    assert len(pd.read_csv(smoke / "tables" / "B_ttests.csv")) == 10 * 4
 
 
 def test_dry_run_of_the_default_config_is_consistent():

@@ -12,6 +12,7 @@ experiment:
 
 figures:
   fig06_first_window: 30      # chosen: Fig. 6's "typical cycle" is the one starting at beat 30, mid-session
+  fig08_first_window: 60      # chosen: Fig. 8's square starting at beat 60, mid-session
 
 setup_a:
   plant:
@@ -41,6 +42,35 @@ setup_a:
   experiment:
     stroke_m: 0.10                       # chosen: the markers' distance, a comfortable stroke for a seated experimenter
 
+setup_b:
+  plant:
+    reduction: [100, 224, 120]                 # Sec. 2.1: harmonic drives of joints 0, 1, 2
+    rotor_inertia_kg_m2: 4.0e-6                # chosen: 80 W AC servo rotors are a few 1e-6 kg m² (catalogue range 3–7e-6)
+    encoder_counts_per_rev: 65536              # Sec. 2.1
+    joint_stiffness_nm_per_rad: [7.0e+4, 7.0e+4, 7.0e+4]  # chosen: K/K_j = 0.71 as Setup A's K/K_b; harmonic drives of this size 4–9e4 N m/rad
+    joint_damping_ratio: 0.03                  # chosen: harmonic drives damp their joint mode by a few %
+    friction_nm: [6.85, 9.56, 3.15]            # Sec. 5.2: F_p = F_n per joint
+    viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # chosen: a straight symmetric Φ equal to the Coulomb level at 1 rad/s
+    gravity_m_per_s2: 9.81                     # standard gravity
+    solver_inner_iterations: 10                # chosen: Bullet's default 1 lets the held arm creep by counts (README)
+    physics_substeps: 4                        # as Setup A: the joint modes are at 113–220 Hz
+  compensator:
+    stiffness_nm_per_rad: 5.0e+4               # K, Sec. 5.2
+    alpha_per_s: 20.0                          # α, Sec. 5.2
+    dither_ratio: 0.3                          # R_d, Sec. 5.2
+    dither_frequency_rad_per_s: 94.24777960769379  # Ω_d = 30π rad/s, Sec. 5.2
+    friction_source: truth                     # F_p, F_n, Φ given to the compensator: the plant's true values
+  sec6:
+    alpha_nominal_per_s: 20.0                  # α_N, Sec. 6.2
+    alpha_high_per_s: 500.0                    # α_H, Sec. 6.2
+    rate_w: 0.01                               # R_W, Sec. 6.2
+    velocity_threshold_rad_per_s: 0.005        # V_W, Sec. 6.2
+    dither_ratio: 0.2                          # R_d, Sec. 6.2
+  experiment:
+    square_side_m: 0.10                        # chosen: as Setup A's stroke
+    first_corner_m: [0.35, -0.05, 0.30]        # chosen: in front of the arm, 3 cm below the shoulder, well inside the 0.53 m reach
+    initial_guess_rad: [0.0, 0.8, 1.5]         # chosen: elbow up, the HP3J's usual working posture (seeds the IK)
+
 hand:
   metronome_hz: 0.667                    # Sec. 5.1
   lead_in_s: 1.5                         # chosen: one beat interval of rest before the first beat; not analysed
@@ -50,7 +80,7 @@ hand:
   asynchrony_sd_fraction: 0.03           # Repp 2005: asynchrony SD a few % of the inter-onset interval
   endpoint_sd_m: 0.001                   # chosen: the marker is reached within about a millimetre
   hand_mass_kg: 1.0                      # issue #3: about 1 kg of hand and forearm moves with the grip
-  stiffness_n_per_m: 500.0               # Mussa-Ivaldi 1985, Tsuji 1995: endpoint stiffness 100–1000 N/m
-  damping_n_s_per_m: 30.0                # Tsuji 1995: endpoint damping 5–50 N s/m
-  correction_gain_n_per_m_s: 1000.0      # chosen: B_h K_h / (m K_v) = 3 with m = 5 kg moving (sims/hand.py)
+  stiffness_n_per_m: 1000.0              # Mussa-Ivaldi 1985, Tsuji 1995: endpoint stiffness 100–1000 N/m; a firm grasp, the top of the range (README)
+  damping_n_s_per_m: 50.0                # Tsuji 1995: endpoint damping 5–50 N s/m; the top of the range, as the stiffness (README)
+  correction_gain_n_per_m_s: 1000.0      # chosen: B_h K_h / (m K_v) ≥ 5 for either device's inertia m (sims/hand.py)
   correction_leak_s: 0.1                 # chosen: past the plan, the extra push is released within a reaction time

@@ -3,3 +3,4 @@ experiment:
   n_cycles: 3
 figures:
   fig06_first_window: 2
+  fig08_first_window: 4

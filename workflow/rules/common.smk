@@ -1,6 +1,6 @@
 # Shared helpers: target lists and input functions. No rule lives here.
 
-SIM_KEYS = ("control_period_s", "experiment", "setup_a", "hand")
+SIM_KEYS = ("control_period_s", "experiment", "setup_a", "setup_b", "hand")
 
 
 def sim_config():

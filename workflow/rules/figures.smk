@@ -26,3 +26,33 @@ rule fig07:
         "results/figures/fig07.log",
     script:
         "../scripts/fig07.py"
+
+
+rule fig08:
+    """Fig. 8: one square cycle of Setup B for the five cases."""
+    input:
+        first_seed_runs("B"),
+    output:
+        png=report("results/figures/fig08.png", caption="../report/fig08.rst", category="Setup B"),
+        pdf="results/figures/fig08.pdf",
+    log:
+        "results/figures/fig08.log",
+    params:
+        first_window=config["figures"]["fig08_first_window"],
+        window_s=config["experiment"]["window_s"],
+    script:
+        "../scripts/fig08.py"
+
+
+rule fig09:
+    """Fig. 9: mean ± sd of the peak force in each of four directions per case, Setup B."""
+    input:
+        summary="results/tables/B_summary.csv",
+        ttests="results/tables/B_ttests.csv",
+    output:
+        png=report("results/figures/fig09.png", caption="../report/fig09.rst", category="Setup B"),
+        pdf="results/figures/fig09.pdf",
+    log:
+        "results/figures/fig09.log",
+    script:
+        "../scripts/fig09.py"

@@ -17,3 +17,4 @@ rule tables:
     """Every setup's tables."""
     input:
         tables("A"),
+        tables("B"),

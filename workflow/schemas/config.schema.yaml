@@ -4,11 +4,14 @@ description: >
   beside it in workflow/config/default.yaml.
 type: object
 additionalProperties: false
-required: [control_period_s, experiment, setup_a, hand]
+required: [control_period_s, experiment, setup_a, setup_b, hand]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
+  positive3: {type: array, items: {type: number, exclusiveMinimum: 0}, minItems: 3, maxItems: 3}
+  nonnegative3: {type: array, items: {type: number, minimum: 0}, minItems: 3, maxItems: 3}
+  number3: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
 
 properties:
   seeds:
@@ -55,6 +58,11 @@ properties:
         type: integer
         minimum: 0
         default: 30
+      fig08_first_window:
+        description: Index of the beat that starts the square Fig. 8 shows (a square is four windows).
+        type: integer
+        minimum: 0
+        default: 60
 
   setup_a:
     description: Setup A, the belt-driven ball-screw stage.
@@ -190,6 +198,144 @@ properties:
             $ref: "#/$defs/positive"
             default: 0.10
 
+  setup_b:
+    description: Setup B, three harmonic-drive joints (S, L, U) of a MOTOMAN-HP3J-like arm.
+    type: object
+    additionalProperties: false
+    required: [plant, compensator, sec6, experiment]
+    properties:
+      plant:
+        description: The plant's physical parameters (sims.setup_b.SetupBParams); lists are per joint.
+        type: object
+        additionalProperties: false
+        required:
+          - reduction
+          - rotor_inertia_kg_m2
+          - encoder_counts_per_rev
+          - joint_stiffness_nm_per_rad
+          - joint_damping_ratio
+          - friction_nm
+          - viscous_friction_nm_s_per_rad
+          - gravity_m_per_s2
+          - solver_inner_iterations
+          - physics_substeps
+        properties:
+          reduction:
+            description: Reduction ratio N of each joint's harmonic drive (dimensionless).
+            $ref: "#/$defs/positive3"
+            default: [100, 224, 120]
+          rotor_inertia_kg_m2:
+            description: (kg m²) J_m, each servomotor's rotor inertia; reflected as N² J_m.
+            $ref: "#/$defs/positive"
+            default: 4.0e-6
+          encoder_counts_per_rev:
+            description: Encoder counts per motor revolution.
+            type: integer
+            minimum: 1
+            default: 65536
+          joint_stiffness_nm_per_rad:
+            description: (N m/rad) K_j, each harmonic drive's torsional stiffness.
+            $ref: "#/$defs/positive3"
+            default: [7.0e+4, 7.0e+4, 7.0e+4]
+          joint_damping_ratio:
+            description: Damping ratio of each joint's two-inertia mode (dimensionless).
+            $ref: "#/$defs/nonnegative"
+            default: 0.03
+          friction_nm:
+            description: (N m) Coulomb friction F_p = F_n on each link.
+            $ref: "#/$defs/nonnegative3"
+            default: [6.85, 9.56, 3.15]
+          viscous_friction_nm_s_per_rad:
+            description: (N m s/rad) slope c of the straight, symmetric Φ(ω) = c ω on each link.
+            $ref: "#/$defs/nonnegative3"
+            default: [6.85, 9.56, 3.15]
+          gravity_m_per_s2:
+            description: (m/s²) Gravity, along −z of the base frame.
+            $ref: "#/$defs/nonnegative"
+            default: 9.81
+          solver_inner_iterations:
+            description: Bullet's numNonContactInnerIterations, for the coupled friction motors.
+            type: integer
+            minimum: 1
+            default: 10
+          physics_substeps:
+            description: PyBullet steps per control period (the drive springs are applied at each).
+            type: integer
+            minimum: 1
+            default: 4
+      compensator:
+        description: The three compensators' parameters on Setup B (Sec. 5.2).
+        type: object
+        additionalProperties: false
+        required: [stiffness_nm_per_rad, alpha_per_s, dither_ratio, dither_frequency_rad_per_s, friction_source]
+        properties:
+          stiffness_nm_per_rad:
+            description: (N m/rad) K, the compensator's elastic element.
+            $ref: "#/$defs/positive"
+            default: 5.0e+4
+          alpha_per_s:
+            description: (1/s) α for the cases P and PD.
+            $ref: "#/$defs/nonnegative"
+            default: 20.0
+          dither_ratio:
+            description: R_d for the cases CD and PD (dimensionless).
+            $ref: "#/$defs/nonnegative"
+            default: 0.3
+          dither_frequency_rad_per_s:
+            description: (rad/s) Ω_d, the dither's angular frequency.
+            type: number
+            default: 94.24777960769379
+          friction_source:
+            description: Where the compensators' F_p, F_n and Φ come from; 'truth' is the plant's own values.
+            enum: [truth]
+            default: truth
+      sec6:
+        description: On-line α (Sec. 6.2) on Setup B.
+        type: object
+        additionalProperties: false
+        required: [alpha_nominal_per_s, alpha_high_per_s, rate_w, velocity_threshold_rad_per_s, dither_ratio]
+        properties:
+          alpha_nominal_per_s:
+            description: (1/s) α_N.
+            $ref: "#/$defs/nonnegative"
+            default: 20.0
+          alpha_high_per_s:
+            description: (1/s) α_H.
+            $ref: "#/$defs/nonnegative"
+            default: 500.0
+          rate_w:
+            description: R_W, the change of w per control period (dimensionless).
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1
+            default: 0.01
+          velocity_threshold_rad_per_s:
+            description: (rad/s) V_W.
+            $ref: "#/$defs/nonnegative"
+            default: 0.005
+          dither_ratio:
+            description: R_d in Sec. 6.2 (dimensionless).
+            $ref: "#/$defs/nonnegative"
+            default: 0.2
+      experiment:
+        description: Setup B's experiment, the square in the horizontal plane (Sec. 5.2).
+        type: object
+        additionalProperties: false
+        required: [square_side_m, first_corner_m, initial_guess_rad]
+        properties:
+          square_side_m:
+            description: (m) Side of the square; the grip visits +x, +y, −x, −y from the first corner.
+            $ref: "#/$defs/positive"
+            default: 0.10
+          first_corner_m:
+            description: (m) The first corner in the base frame (x, y, z); z is held.
+            $ref: "#/$defs/number3"
+            default: [0.35, -0.05, 0.30]
+          initial_guess_rad:
+            description: (rad) Link angles that seed the inverse kinematics (choose elbow up or down).
+            $ref: "#/$defs/number3"
+            default: [0.0, 0.8, 1.5]
+
   hand:
     description: The simulated experimenter (sims.hand.ExperimenterParams).
     type: object
@@ -243,11 +389,11 @@ properties:
       stiffness_n_per_m:
         description: (N/m) K_h, the arm's endpoint stiffness about the planned motion.
         $ref: "#/$defs/nonnegative"
-        default: 500.0
+        default: 1000.0
       damping_n_s_per_m:
         description: (N s/m) B_h, the arm's endpoint damping.
         $ref: "#/$defs/nonnegative"
-        default: 30.0
+        default: 50.0
       correction_gain_n_per_m_s:
         description: (N/(m s)) K_v, the rate at which visual correction builds force per metre of error.
         $ref: "#/$defs/nonnegative"

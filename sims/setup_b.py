@@ -1,0 +1,376 @@
+"""Setup B (Sec. 2, 5.2): the first three joints (S, L, U) of a MOTOMAN-HP3J-like arm.
+
+Each joint is elastic: a motor rotor carrying its reflected inertia N² J_m and a link on the same
+axis, coupled by a torsional spring-damper (the harmonic drive) applied every physics step. Friction
+sits on the link side and is realised by the engine: a velocity motor with target 0 and maximum
+torque F_c per link joint (Coulomb, F_p = F_n as Sec. 5.2) plus the joint damping c (a straight,
+symmetric Φ). Gravity acts; the controller adds gravity compensation computed from the encoders with
+its own copy of the arm's model (a second PyBullet client), as an industrial controller does. The
+hand's force acts at the grip, in the base frame.
+
+Angles are on the link side in rad (the rotor's coordinate is θ_m / N), torques in N·m.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from importlib import resources
+
+import numpy as np
+import pybullet as pb
+
+LINK_JOINTS = (0, 1, 2)
+GRIP_LINK = 3
+ROTOR_JOINTS = (4, 5, 6)
+
+
+@dataclass(frozen=True)
+class SetupBParams:
+    """Physical parameters of Setup B, one entry per joint (S, L, U) where a tuple."""
+
+    reduction: tuple[float, float, float]
+    rotor_inertia_kg_m2: float
+    encoder_counts_per_rev: int
+    joint_stiffness_nm_per_rad: tuple[float, float, float]
+    joint_damping_ratio: float
+    friction_nm: tuple[float, float, float]
+    viscous_friction_nm_s_per_rad: tuple[float, float, float]
+    gravity_m_per_s2: float
+    solver_inner_iterations: int
+    control_period_s: float
+    physics_substeps: int
+
+    def __post_init__(self) -> None:
+        for name in ("reduction", "joint_stiffness_nm_per_rad"):
+            for i, v in enumerate(getattr(self, name)):
+                if not (math.isfinite(v) and v > 0):
+                    raise ValueError(
+                        f"setup_b.plant.{name}[{i}] = {v!r} is not allowed: > 0 required"
+                    )
+        for name in ("friction_nm", "viscous_friction_nm_s_per_rad"):
+            for i, v in enumerate(getattr(self, name)):
+                if not (math.isfinite(v) and v >= 0):
+                    raise ValueError(
+                        f"setup_b.plant.{name}[{i}] = {v!r} is not allowed: ≥ 0 required"
+                    )
+        for name in (
+            "rotor_inertia_kg_m2",
+            "encoder_counts_per_rev",
+            "control_period_s",
+            "physics_substeps",
+        ):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v > 0):
+                raise ValueError(f"setup_b.plant.{name} = {v!r} is not allowed: > 0 required")
+
+    @property
+    def reflected_inertia_kg_m2(self) -> tuple[float, ...]:
+        """N² J_m per joint: the rotor's inertia on the link side."""
+        return tuple(n * n * self.rotor_inertia_kg_m2 for n in self.reduction)
+
+    @property
+    def encoder_resolution_rad(self) -> tuple[float, ...]:
+        """One encoder count on the link side, 2π / (counts N), per joint."""
+        return tuple(2 * math.pi / (self.encoder_counts_per_rev * n) for n in self.reduction)
+
+    @property
+    def physics_time_step_s(self) -> float:
+        """The PyBullet step: the control period over the number of substeps."""
+        return self.control_period_s / self.physics_substeps
+
+
+def _load(client: int) -> int:
+    urdf = resources.files("sims") / "models" / "setup_b.urdf"
+    with resources.as_file(urdf) as path:
+        return pb.loadURDF(
+            str(path),
+            useFixedBase=True,
+            flags=pb.URDF_USE_INERTIA_FROM_FILE,
+            physicsClientId=client,
+        )
+
+
+def _set_rotor_inertias(body: int, client: int, inertias: tuple[float, ...]) -> None:
+    for joint, inertia in zip(ROTOR_JOINTS, inertias, strict=True):
+        # The spin axis carries N² J_m; the two others half of it each, the least that keeps the
+        # triangle inequality (they never turn: each rotor spins about its own fixed axis).
+        pb.changeDynamics(
+            body,
+            joint,
+            localInertiaDiagonal=(inertia / 2, inertia / 2, inertia),
+            physicsClientId=client,
+        )
+
+
+class SetupB:
+    """Setup B in its own PyBullet client (DIRECT mode), with a second client as the controller's
+    model for gravity compensation.
+
+    Parameters
+    ----------
+    params
+        The plant's physical parameters.
+    extra_grip_mass_kg
+        Mass rigidly attached to the grip, e.g. the experimenter's hand (whose weight is then the
+        hand's to carry, see :mod:`sims.hand`).
+    """
+
+    n_joints = 3
+    n_axes = 3
+
+    def __init__(self, params: SetupBParams, extra_grip_mass_kg: float = 0.0) -> None:
+        self.params = params
+        self.client = pb.connect(pb.DIRECT)
+        self.model_client = pb.connect(pb.DIRECT)
+        cid = self.client
+        self.body = _load(cid)
+        self.model = _load(self.model_client)
+        g = params.gravity_m_per_s2
+        for client, body in ((cid, self.body), (self.model_client, self.model)):
+            pb.setGravity(0.0, 0.0, -g, physicsClientId=client)
+            _set_rotor_inertias(body, client, params.reflected_inertia_kg_m2)
+            for joint in (*LINK_JOINTS, *ROTOR_JOINTS):
+                pb.changeDynamics(
+                    body,
+                    joint,
+                    linearDamping=0.0,
+                    angularDamping=0.0,
+                    jointDamping=0.0,
+                    physicsClientId=client,
+                )
+        pb.setTimeStep(params.physics_time_step_s, physicsClientId=cid)
+        # The three friction motors are coupled through the arm's mass matrix; with Bullet's
+        # default single inner iteration they leave a residual velocity that lets a held arm creep
+        # by several counts in 5 s (test_gravity_compensation_holds_the_arm).
+        pb.setPhysicsEngineParameter(
+            numNonContactInnerIterations=params.solver_inner_iterations, physicsClientId=cid
+        )
+        if extra_grip_mass_kg:
+            grip_mass = pb.getDynamicsInfo(self.body, GRIP_LINK, physicsClientId=cid)[0]
+            pb.changeDynamics(
+                self.body, GRIP_LINK, mass=grip_mass + extra_grip_mass_kg, physicsClientId=cid
+            )
+        for joint, c in zip(LINK_JOINTS, params.viscous_friction_nm_s_per_rad, strict=True):
+            pb.changeDynamics(self.body, joint, jointDamping=c, physicsClientId=cid)
+        # The rotors are torque driven: their default velocity motors are switched off.
+        pb.setJointMotorControlArray(
+            self.body, ROTOR_JOINTS, pb.VELOCITY_CONTROL, forces=[0.0] * 3, physicsClientId=cid
+        )
+        self.set_coulomb_friction(params.friction_nm)
+        self._joints = [*LINK_JOINTS, *ROTOR_JOINTS]
+        self._k = list(params.joint_stiffness_nm_per_rad)
+        self._res = params.encoder_resolution_rad
+        self._substeps = params.physics_substeps
+        self._zero6 = [0.0] * 6
+        self.reset((0.0, 0.0, 0.0))
+
+    # -- configuration ---------------------------------------------------------------------------
+    def _spring_damping(self) -> list[float]:
+        """c_i = 2 ζ sqrt(K_i μ_i) with μ_i the two-inertia reduced inertia at the current pose."""
+        m = np.array(
+            pb.calculateMassMatrix(self.body, self._positions6(), physicsClientId=self.client)
+        )
+        out = []
+        for i, (li, ri) in enumerate(zip(LINK_JOINTS, range(3, 6), strict=True)):
+            j_link, j_rotor = m[li, li], m[ri, ri]
+            mu = j_link * j_rotor / (j_link + j_rotor)
+            out.append(2 * self.params.joint_damping_ratio * math.sqrt(self._k[i] * mu))
+        return out
+
+    def set_coulomb_friction(self, friction_nm) -> None:
+        """The engine's Coulomb friction on each link joint: velocity motors held at 0."""
+        pb.setJointMotorControlArray(
+            self.body,
+            LINK_JOINTS,
+            pb.VELOCITY_CONTROL,
+            targetVelocities=[0.0] * 3,
+            forces=list(friction_nm),
+            physicsClientId=self.client,
+        )
+
+    def lock_rotors(self, locked: tuple[bool, bool, bool]) -> None:
+        """Hold the chosen rotors still (for tests of one joint with the others locked)."""
+        pb.setJointMotorControlArray(
+            self.body,
+            ROTOR_JOINTS,
+            pb.VELOCITY_CONTROL,
+            targetVelocities=[0.0] * 3,
+            forces=[1e6 if lock else 0.0 for lock in locked],
+            physicsClientId=self.client,
+        )
+
+    def reset(self, link_angles_rad, rotor_angles_rad=None) -> None:
+        """Place the arm at rest; the rotors default to their spring-free positions.
+
+        The drives' damping is set here, from the joint damping ratio at this pose.
+        """
+        rotor = link_angles_rad if rotor_angles_rad is None else rotor_angles_rad
+        for joints, values in ((LINK_JOINTS, link_angles_rad), (ROTOR_JOINTS, rotor)):
+            for j, q in zip(joints, values, strict=True):
+                pb.resetJointState(self.body, j, q, 0.0, physicsClientId=self.client)
+        self._state = self._read()
+        self._grip = None
+        # The drives' damping gives ζ to each joint's two-inertia mode at this pose.
+        self._c = self._spring_damping()
+
+    def preload_gravity(self) -> None:
+        """Wind the springs so that they carry the arm's weight at the current link angles."""
+        q = [s[0] for s in self._state[:3]]
+        tau = self.gravity_torque_nm(q)
+        self.reset(q, [q[i] + tau[i] / self._k[i] for i in range(3)])
+
+    def close(self) -> None:
+        """Disconnect both physics clients."""
+        pb.disconnect(physicsClientId=self.client)
+        pb.disconnect(physicsClientId=self.model_client)
+
+    # -- the controller's model ------------------------------------------------------------------
+    def gravity_torque_nm(self, q: list[float]) -> list[float]:
+        """τ_g(q): the link-side torques that hold the arm still at link angles q (the model)."""
+        tau = pb.calculateInverseDynamics(
+            self.model, [*q, *q], self._zero6, self._zero6, physicsClientId=self.model_client
+        )
+        return list(tau[:3])
+
+    def inverse_kinematics(self, grip_position_m, guess_rad) -> list[float]:
+        """Link angles that put the grip at a base-frame position (the model's IK, checked)."""
+        c, m = self.model_client, self.model
+        for j, q in zip((*LINK_JOINTS, *ROTOR_JOINTS), (*guess_rad, *guess_rad), strict=True):
+            pb.resetJointState(m, j, q, physicsClientId=c)
+        q = pb.calculateInverseKinematics(
+            m,
+            GRIP_LINK,
+            list(grip_position_m),
+            maxNumIterations=1000,
+            residualThreshold=1e-12,
+            physicsClientId=c,
+        )[:3]
+        for j, qi in zip((*LINK_JOINTS, *ROTOR_JOINTS), (*q, *q), strict=True):
+            pb.resetJointState(m, j, qi, physicsClientId=c)
+        reached = pb.getLinkState(m, GRIP_LINK, computeForwardKinematics=1, physicsClientId=c)[0]
+        if np.linalg.norm(np.subtract(reached, grip_position_m)) > 1e-6:
+            raise ValueError(f"grip position {list(grip_position_m)} m is out of the arm's reach")
+        return list(q)
+
+    def cartesian_inertia_kg(self, q: list[float]) -> np.ndarray:
+        """Λ = (J M⁻¹ Jᵀ)⁻¹ at the grip for link angles q, rotors moving with the links."""
+        c, m = self.model_client, self.model
+        q6 = [*q, *q]
+        mass = np.array(pb.calculateMassMatrix(m, q6, physicsClientId=c))
+        # A stiff transmission moves each rotor with its link: its inertia adds to the joint.
+        m3 = mass[:3, :3] + np.diag(np.diag(mass)[3:])
+        jac = pb.calculateJacobian(
+            m, GRIP_LINK, [0.0, 0.0, 0.0], q6, self._zero6, self._zero6, physicsClientId=c
+        )
+        j = np.array(jac[0])[:, :3]
+        return np.linalg.inv(j @ np.linalg.inv(m3) @ j.T)
+
+    # -- stepping --------------------------------------------------------------------------------
+    def _read(self) -> tuple:
+        return pb.getJointStates(self.body, self._joints, physicsClientId=self.client)
+
+    def _positions6(self) -> list[float]:
+        return [s[0] for s in self._state]
+
+    def advance(self, motor_torque_nm: list[float], grip_force_n: list[float]) -> None:
+        """Hold the rotors' torques and the force at the grip for one control period."""
+        body, cid, joints = self.body, self.client, self._joints
+        k0, k1, k2 = self._k
+        c0, c1, c2 = self._c
+        u0, u1, u2 = motor_torque_nm
+        get, setm, push, step = (
+            pb.getJointStates,
+            pb.setJointMotorControlArray,
+            pb.applyExternalForce,
+            pb.stepSimulation,
+        )
+        torque, world = pb.TORQUE_CONTROL, pb.WORLD_FRAME
+        grip_at = self._grip_position
+        force = tuple(grip_force_n)
+        s = self._state
+        for _ in range(self._substeps):
+            (
+                (q0, w0, _, _),
+                (q1, w1, _, _),
+                (q2, w2, _, _),
+                (r0, v0, _, _),
+                (r1, v1, _, _),
+                (r2, v2, _, _),
+            ) = s
+            t0 = k0 * (r0 - q0) + c0 * (v0 - w0)
+            t1 = k1 * (r1 - q1) + c1 * (v1 - w1)
+            t2 = k2 * (r2 - q2) + c2 * (v2 - w2)
+            setm(
+                body,
+                joints,
+                torque,
+                forces=(t0, t1, t2, u0 - t0, u1 - t1, u2 - t2),
+                physicsClientId=cid,
+            )
+            push(body, GRIP_LINK, force, grip_at, world, physicsClientId=cid)
+            step(physicsClientId=cid)
+            s = get(body, joints, physicsClientId=cid)
+        self._state = s
+        self._grip = None
+
+    # -- accessors (of the state at the current control tick) -------------------------------------
+    @property
+    def _grip_position(self) -> tuple:
+        return self.grip_state()[0]
+
+    def grip_state(self) -> tuple[tuple, tuple]:
+        """The grip's position (m) and velocity (m/s) in the base frame."""
+        if self._grip is None:
+            ls = pb.getLinkState(
+                self.body, GRIP_LINK, computeLinkVelocity=1, physicsClientId=self.client
+            )
+            self._grip = (ls[0], ls[6])
+        return self._grip
+
+    def link_angles_rad(self) -> list[float]:
+        """The link joints' angles."""
+        return [s[0] for s in self._state[:3]]
+
+    def link_velocities_rad_per_s(self) -> list[float]:
+        """The link joints' velocities."""
+        return [s[1] for s in self._state[:3]]
+
+    def motor_angles_rad(self) -> list[float]:
+        """The rotors' angles on the link side, θ_m / N."""
+        return [s[0] for s in self._state[3:]]
+
+    def encoder_rad(self) -> list[float]:
+        """What the controller sees: the rotors' angles floored to whole counts, link side."""
+        return [math.floor(s[0] / r) * r for s, r in zip(self._state[3:], self._res, strict=True)]
+
+    def spring_torque_nm(self) -> list[float]:
+        """The harmonic drives' torques K (θ_m/N − q) + c (ω_m/N − q̇), on the links."""
+        s = self._state
+        return [
+            self._k[i] * (s[3 + i][0] - s[i][0]) + self._c[i] * (s[3 + i][1] - s[i][1])
+            for i in range(3)
+        ]
+
+    def friction_torque_nm(self) -> list[float]:
+        """The friction the engine applied on each link: velocity motor plus joint damping."""
+        c = self.params.viscous_friction_nm_s_per_rad
+        return [self._state[i][3] - c[i] * self._state[i][1] for i in range(3)]
+
+    # -- the closed loop's interface (sims.experiment) -------------------------------------------
+    def encoder_reading(self) -> list[float]:
+        """The encoders, one per joint."""
+        return self.encoder_rad()
+
+    def actuation(self, f: list[float], p: list[float]) -> list[float]:
+        """The rotors' torques: the compensator's f plus gravity compensation from the encoders."""
+        g = self.gravity_torque_nm(p)
+        return [f[0] + g[0], f[1] + g[1], f[2] + g[2]]
+
+    def truth(self) -> tuple[list[float], list[float], list[float]]:
+        """Transmission torques, friction torques and (unquantised) motor angles, per joint."""
+        return self.spring_torque_nm(), self.friction_torque_nm(), self.motor_angles_rad()
+
+    def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
+        """Advance one control period with these rotor torques and this force at the grip."""
+        self.advance(actuation, grip_force_n)
