@@ -1,14 +1,17 @@
 # Reproduction of "Some Improvements in Elastoplastic Friction Compensator" in simulation.
 #
 # Path scheme of results/ (every output has its log beside it, same name, suffix .log):
-#   results/runs/<setup>/<case>/seed<k>.mcap     one simulated session (sims: python -m sims run)
-#   results/peaks/<setup>/<case>/seed<k>.csv     its 1.5 s windowed force peaks (analysis.peaks)
+#   results/runs/<setup>/<experiment>/<case>/seed<k>.mcap   one simulated session (python -m sims run);
+#                                                experiment: sec5 (metronome cycles) or sec6 (hold)
+#   results/peaks/<setup>/<case>/seed<k>.csv     a sec5 run's 1.5 s windowed force peaks (analysis.peaks)
+#   results/sec6/<setup>/<case>/seed<k>.csv      a sec6 run's per-movement metrics (analysis.hold)
 #   results/tables/<setup>_{peaks,summary,ttests,tracking}.csv   pooled peaks, mean ± sd, t-tests,
 #                                                and how well the experimenter tracks the markers
+#   results/tables/<setup>_sec6_{metrics,summary,ttests}.csv   the same for Sec. 6.2
 #   results/figures/figNN.{png,pdf}              one figure per target (fig06, fig07, ...)
 #   results/report.html                          snakemake --report results/report.html
 #
-# Targets: all (default), fig06, fig07, fig08, fig09, tables; a smoke run: --configfile workflow/config/smoke.yaml
+# Targets: all (default), fig06 ... fig11, tables; a smoke run: --configfile workflow/config/smoke.yaml
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -39,3 +42,5 @@ rule all:
         figure("fig07"),
         figure("fig08"),
         figure("fig09"),
+        figure("fig10"),
+        figure("fig11"),

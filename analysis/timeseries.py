@@ -27,9 +27,14 @@ def cycle(
     # Only the cycle's chunks are read: the beats are where the plan put them (1/f apart after
     # the lead-in), so a margin of 10 ms either side is enough.
     config, _ = read_log(path, [], 0.0, 1e-9)
-    hand_cfg = config["config"]["hand"]
-    beat0 = hand_cfg["lead_in_s"] + first_window / hand_cfg["metronome_hz"]
-    beat1 = hand_cfg["lead_in_s"] + (first_window + n_windows - 1) / hand_cfg["metronome_hz"]
+    cfg = config["config"]
+    interval = (
+        cfg["sec6"]["movement_period_s"]
+        if config.get("experiment") == "sec6"
+        else 1.0 / cfg["hand"]["metronome_hz"]
+    )
+    beat0 = cfg["hand"]["lead_in_s"] + first_window * interval
+    beat1 = cfg["hand"]["lead_in_s"] + (first_window + n_windows - 1) * interval
     topics = ["/hand", "/force_sensor", "/truth", "/compensator"]
     config, frames = read_log(path, topics, beat0 - 0.01, beat1 + window_s + 0.01)
     hand = frames["/hand"]

@@ -16,7 +16,12 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m sims")
     sub = parser.add_subparsers(dest="command", required=True)
     run = sub.add_parser("run", help="run one session and write its MCAP log")
-    run.add_argument("--setup", required=True, help="A")
+    run.add_argument("--setup", required=True, help="A or B")
+    run.add_argument(
+        "--experiment",
+        default="sec5",
+        help="sec5 (metronome-paced cycles, default) or sec6 (point to point with a hold)",
+    )
     run.add_argument("--case", required=True, help="NC, C, CD, P, PD, alpha_N, alpha_H, algFC2")
     run.add_argument("--seed", type=int, default=0, help="the session's RNG seed (default 0)")
     run.add_argument("--out", required=True, help="the MCAP file to write")
@@ -36,7 +41,9 @@ def main(argv: list[str] | None = None) -> int:
 
     try:
         config = load(args.config, args.overrides)
-        run_to_file(args.setup, args.case, args.seed, config, args.out, not args.quiet)
+        run_to_file(
+            args.setup, args.case, args.seed, config, args.out, not args.quiet, args.experiment
+        )
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -70,7 +70,7 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
     import pybullet as pb
 
     from sims.config import load
-    from sims.experiment import SETUPS, experimenter_params, run
+    from sims.experiment import EXPERIMENTS, experimenter_params, run
     from sims.log import write_log
 
     config = load(config_path)
@@ -83,7 +83,7 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
         write_log(f"{tmp}/bench.mcap", log.config, log.time_s, log.topics)
         log_s = time.perf_counter() - t0
     # The bare reference: the same plant, built as the run builds it, stepped with no loop around.
-    session = SETUPS[setup](config, "PD", 0)
+    session = EXPERIMENTS[setup, "sec5"](config, "PD", 0)
     plant = session.plant
     n_steps = len(log.time_s) * plant.params.physics_substeps
     step, cid = pb.stepSimulation, plant.client

@@ -27,12 +27,12 @@ from sims.compensator import (
     build_compensator,
 )
 from sims.config import ConfigError, validate
-from sims.hand import Experimenter, ExperimenterParams, SessionPlan, plan_session
+from sims.hand import Experimenter, ExperimenterParams, HoldParams, SessionPlan, plan_session
 from sims.log import write_log
 from sims.setup_a import SetupA, SetupAParams
 from sims.setup_b import SetupB, SetupBParams
 
-__all__ = ["SETUPS", "RunLog", "run", "run_to_file"]
+__all__ = ["EXPERIMENTS", "SETUPS", "RunLog", "run", "run_to_file"]
 
 
 @dataclass(frozen=True)
@@ -131,14 +131,16 @@ def setup_a_compensator(config: Mapping, plant: SetupAParams, case: str) -> Comp
     return build_compensator(case, settings, sec6)
 
 
-def setup_b_compensator(config: Mapping, plant: SetupBParams, case: str) -> Compensator:
-    """Three independent compensators on Setup B (Sec. 5.2), with the plant's true friction."""
+def setup_b_compensator(
+    config: Mapping, plant: SetupBParams, case: str, joints: tuple[int, ...] = (0, 1, 2)
+) -> Compensator:
+    """Independent compensators on Setup B's ``joints`` (Sec. 5.2), with the true friction."""
     c = dict(config["setup_b"]["compensator"])
     c["stiffness"] = c["stiffness_nm_per_rad"]
     s6 = config["setup_b"]["sec6"]
     laws = tuple(
-        FrictionLaw(f, f, PiecewiseLinear.linear(v))
-        for f, v in zip(plant.friction_nm, plant.viscous_friction_nm_s_per_rad, strict=True)
+        FrictionLaw(plant.friction_nm[j], plant.friction_nm[j], PiecewiseLinear.linear(v))
+        for j, v in ((j, plant.viscous_friction_nm_s_per_rad[j]) for j in joints)
     )
     settings, sec6 = _settings(
         c, s6, laws, config["control_period_s"], s6["velocity_threshold_rad_per_s"]
@@ -203,6 +205,116 @@ def build_setup_b(config: Mapping, case: str, seed: int) -> Session:
         plant.close()
         raise
     hand = Experimenter(hand_params, plan, ff)
+    return Session(plant, comp, hand, plan, [0.0, 0.0, m_h * params.gravity_m_per_s2])
+
+
+class LockedJoints:
+    """Sec. 6.2 on Setup B: one joint compensated, the others "locked by local angle controllers".
+
+    The locked joints are held at their starting encoder angles by a stiff PD on the motor side,
+    u = K_p (p_ref − p) − K_d Δp/T; the free joint runs the compensator. The parts of the output
+    (f_m, f_d, …) are the compensator's on the free joint and 0 on the locked ones.
+    """
+
+    def __init__(
+        self,
+        inner: Compensator,
+        n_joints: int,
+        free: int,
+        stiffness_nm_per_rad: float,
+        damping_nm_s_per_rad: float,
+        period_s: float,
+    ) -> None:
+        self.inner, self.n_joints, self.free = inner, n_joints, free
+        self._kp, self._kd, self._dt = stiffness_nm_per_rad, damping_nm_s_per_rad, period_s
+        self.time_step_s = period_s
+
+    def reset(self, p0: list[float]) -> None:
+        """Lock the other joints where they are; start the compensator at the free joint."""
+        self._ref = list(p0)
+        self._prev = list(p0)
+        self.inner.reset([p0[self.free]])
+
+    def step(self, p: list[float], t: float) -> list[float]:
+        """Compensator on the free joint, PD on the others."""
+        f = self.inner.step([p[self.free]], t)[0]
+        out = [
+            f
+            if j == self.free
+            else self._kp * (self._ref[j] - p[j]) - self._kd * (p[j] - self._prev[j]) / self._dt
+            for j in range(self.n_joints)
+        ]
+        self._prev = list(p)
+        return out
+
+    def _spread(self, name: str, locked: float) -> list:
+        value = getattr(self.inner, name)[0]
+        return [value if j == self.free else locked for j in range(self.n_joints)]
+
+    f_m = property(lambda self: self._spread("f_m", 0.0))
+    f_d = property(lambda self: self._spread("f_d", 0.0))
+    f_phi = property(lambda self: self._spread("f_phi", 0.0))
+    q = property(lambda self: self._spread("q", 0.0))
+    alpha = property(lambda self: self._spread("alpha", 0.0))
+    w = property(lambda self: self._spread("w", 0.0))
+    static = property(lambda self: self._spread("static", True))
+
+
+def sec6_experimenter(config: Mapping) -> tuple[ExperimenterParams, HoldParams]:
+    """The experimenter of Sec. 6.2: one movement every period, then a light hold."""
+    s6 = config["sec6"]
+    hand = dict(config["hand"], metronome_hz=1.0 / s6["movement_period_s"])
+    return ExperimenterParams(**hand, n_movements=s6["n_movements"]), HoldParams(**s6["hold"])
+
+
+def build_sec6_a(config: Mapping, case: str, seed: int) -> Session:
+    """Sec. 6.2 on Setup A: point to point along the stage, then a light hold, alternating."""
+    params = setup_a_params(config)
+    hand_params, hold = sec6_experimenter(config)
+    stroke = config["setup_a"]["experiment"]["stroke_m"]
+    markers = (stroke * (np.arange(hand_params.n_movements + 1) % 2))[:, None]
+    plan = plan_session(
+        hand_params, markers, np.random.default_rng(seed), config["control_period_s"]
+    )
+    m_h = hand_params.hand_mass_kg
+    comp = setup_a_compensator(config, params, case)
+    plant = SetupA(params, extra_end_effector_mass_kg=m_h)
+    ff = params.motor_mass_kg + params.end_effector_mass_kg + m_h
+    hand = Experimenter(hand_params, plan, ff, hold)
+    support = m_h * params.gravity_m_per_s2 * math.sin(params.incline_rad)
+    return Session(plant, comp, hand, plan, [support])
+
+
+def build_sec6_b(config: Mapping, case: str, seed: int) -> Session:
+    """Sec. 6.2 on Setup B: joint 0 only (the others locked), between two points, then a hold."""
+    params = setup_b_params(config)
+    hand_params, hold = sec6_experimenter(config)
+    exp, s6b = config["setup_b"]["experiment"], config["setup_b"]["sec6"]
+    points = np.asarray(s6b["points_m"], dtype=float)
+    markers = points[np.arange(hand_params.n_movements + 1) % 2]
+    plan = plan_session(
+        hand_params, markers, np.random.default_rng(seed), config["control_period_s"]
+    )
+    m_h = hand_params.hand_mass_kg
+    inner = setup_b_compensator(config, params, case, joints=(0,))
+    comp = LockedJoints(
+        inner,
+        3,
+        0,
+        s6b["lock_stiffness_nm_per_rad"],
+        s6b["lock_damping_nm_s_per_rad"],
+        config["control_period_s"],
+    )
+    plant = SetupB(params, extra_grip_mass_kg=m_h)
+    try:
+        q0 = plant.inverse_kinematics(markers[0], exp["initial_guess_rad"])
+        plant.reset(q0)
+        plant.preload_gravity()
+        ff = plant.cartesian_inertia_kg(q0) + m_h * np.eye(3)
+    except BaseException:
+        plant.close()
+        raise
+    hand = Experimenter(hand_params, plan, ff, hold)
     return Session(plant, comp, hand, plan, [0.0, 0.0, m_h * params.gravity_m_per_s2])
 
 
@@ -283,46 +395,76 @@ def closed_loop(
     }
 
 
-#: Setup name → the builder of its Sec. 5 session.
-SETUPS: dict[str, Callable[[Mapping, str, int], Session]] = {"A": build_setup_a, "B": build_setup_b}
+#: (setup, experiment) → the builder of its session: ``sec5`` is Sec. 5's metronome-paced
+#: cycles, ``sec6`` Sec. 6.2's point-to-point movements with a hold.
+EXPERIMENTS: dict[tuple[str, str], Callable[[Mapping, str, int], Session]] = {
+    ("A", "sec5"): build_setup_a,
+    ("B", "sec5"): build_setup_b,
+    ("A", "sec6"): build_sec6_a,
+    ("B", "sec6"): build_sec6_b,
+}
+SETUPS = sorted({setup for setup, _ in EXPERIMENTS})
+
+
+def session_s(config: Mapping, setup: str, experiment: str = "sec5") -> float:
+    """The simulated length of a session (s)."""
+    if experiment == "sec6":
+        return sec6_experimenter(config)[0].session_s
+    return experimenter_params(config, setup).session_s
 
 
 def run(
-    setup: str, case: str, seed: int, config: Mapping, progress: Progress | None = None
+    setup: str,
+    case: str,
+    seed: int,
+    config: Mapping,
+    progress: Progress | None = None,
+    experiment: str = "sec5",
 ) -> RunLog:
     """Run one session; the config is validated first, so bad input fails before any physics."""
     if setup not in SETUPS:
         raise ConfigError(f"setup = {setup!r} is not known; allowed: {', '.join(SETUPS)}")
+    experiments = sorted({e for _, e in EXPERIMENTS})
+    if experiment not in experiments:
+        raise ConfigError(
+            f"experiment = {experiment!r} is not known; allowed: {', '.join(experiments)}"
+        )
     validate(config)
     if case not in CASES:
         raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}")
     if not (isinstance(seed, int) and seed >= 0):
         raise ConfigError(f"seed = {seed!r} is not allowed: it must be an integer ≥ 0")
-    session = SETUPS[setup](config, case, seed)
+    session = EXPERIMENTS[setup, experiment](config, case, seed)
     try:
         topics = closed_loop(session, config["control_period_s"], progress)
     finally:
         session.plant.close()
-    time_s = session.plan.time_s
     message = {
         "setup": setup,
+        "experiment": experiment,
         "case": case,
         "seed": seed,
         "package_version": version("elastoplastic-fc-repro"),
         "config": dict(config),
     }
-    return RunLog(message, time_s, topics)
+    return RunLog(message, session.plan.time_s, topics)
 
 
 def run_to_file(
-    setup: str, case: str, seed: int, config: Mapping, out: str | Path, show_progress: bool = True
+    setup: str,
+    case: str,
+    seed: int,
+    config: Mapping,
+    out: str | Path,
+    show_progress: bool = True,
+    experiment: str = "sec5",
 ) -> RunLog:
     """Run one session and write its MCAP log to ``out`` (atomically)."""
     progress = None
-    if show_progress:
-        total = experimenter_params(config, setup).session_s if setup in SETUPS else 0.0
-        progress = Progress(f"{setup}/{case}/seed{seed}", total)
-    log = run(setup, case, seed, config, progress)
+    if show_progress and setup in SETUPS and experiment in ("sec5", "sec6"):
+        total = session_s(config, setup, experiment)
+        progress = Progress(f"{setup}/{experiment}/{case}/seed{seed}", total)
+    log = run(setup, case, seed, config, progress, experiment)
     if progress is not None:
         progress.done()
     write_log(out, log.config, log.time_s, log.topics)

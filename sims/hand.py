@@ -35,7 +35,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["Experimenter", "ExperimenterParams", "SessionPlan", "minimum_jerk", "plan_session"]
+__all__ = [
+    "Experimenter",
+    "ExperimenterParams",
+    "HoldParams",
+    "SessionPlan",
+    "minimum_jerk",
+    "plan_session",
+]
 
 
 @dataclass(frozen=True)
@@ -184,6 +191,26 @@ def plan_session(
     return SessionPlan(t, pos, vel, acc, beat_index, beats, onset, duration, endpoint, markers)
 
 
+@dataclass(frozen=True)
+class HoldParams:
+    """A light hold after each movement (Sec. 6.2): the experimenter relaxes on the grip.
+
+    From ``relax_after_s`` after a movement's planned end until the next onset the hand's
+    stiffness and damping drop to these values and visual correction stops (the extra push it had
+    built is released with τ_v): the user intends to stop there and no longer steers.
+    """
+
+    relax_after_s: float
+    stiffness_n_per_m: float
+    damping_n_s_per_m: float
+
+    def __post_init__(self) -> None:
+        for name in ("relax_after_s", "stiffness_n_per_m", "damping_n_s_per_m"):
+            v = getattr(self, name)
+            if not (math.isfinite(v) and v >= 0):
+                raise ValueError(f"sec6.hold.{name} = {v!r} is not allowed: it must be ≥ 0")
+
+
 class Experimenter:
     """The hand's impedance along one or more axes, stepped once per control period.
 
@@ -196,10 +223,16 @@ class Experimenter:
     feedforward_mass_kg
         m_ff, the learned inertia of what the hand moves (the device's plus the hand's): a mass,
         or a (d, d) Cartesian inertia matrix.
+    hold
+        A light hold after each movement (Sec. 6.2), or None to keep the impedance throughout.
     """
 
     def __init__(
-        self, params: ExperimenterParams, plan: SessionPlan, feedforward_mass_kg: float | np.ndarray
+        self,
+        params: ExperimenterParams,
+        plan: SessionPlan,
+        feedforward_mass_kg: float | np.ndarray,
+        hold: HoldParams | None = None,
     ):
         self.params = params
         self.plan = plan
@@ -211,27 +244,40 @@ class Experimenter:
         self._dim = plan.position.shape[1]
         dt = float(plan.time_s[1] - plan.time_s[0])
         self._dt = dt
-        self._kh = params.stiffness_n_per_m
-        self._bh = params.damping_n_s_per_m
-        self._kv_dt = params.correction_gain_n_per_m_s * dt
+        n = len(plan.time_s)
+        relaxed = np.zeros(n, dtype=bool)
+        if hold is not None:
+            start = plan.onset_s + plan.duration_s + hold.relax_after_s
+            stop = np.append(plan.onset_s[1:], np.inf)
+            for a, b in zip(start, stop, strict=True):
+                relaxed |= (plan.time_s >= a) & (plan.time_s < b)
+        active = (
+            params.stiffness_n_per_m,
+            params.damping_n_s_per_m,
+            params.correction_gain_n_per_m_s,
+        )
+        light = (hold.stiffness_n_per_m, hold.damping_n_s_per_m, 0.0) if hold else active
+        gains = np.where(relaxed[:, None], light, active)
+        self.relaxed = relaxed
+        self._kh = gains[:, 0].tolist()
+        self._bh = gains[:, 1].tolist()
+        self._kv_dt = (gains[:, 2] * dt).tolist()
         self._leak = 1.0 - dt / params.correction_leak_s
         self.correction_n = [0.0] * self._dim
-        self._drive = [0.0] * self._dim
-        self._v_prev: list[float] | None = None
 
     def drive(self, k: int, x: list[float], v: list[float]) -> list[float]:
         """The drive force at tick ``k`` given the grip's position ``x`` and velocity ``v``."""
         xp, vp, ff = self._x[k], self._v[k], self._ff[k]
-        kh, bh = self._kh, self._bh
+        kh, bh, kv_dt = self._kh[k], self._bh[k], self._kv_dt[k]
         out = []
         for j in range(self._dim):
             e = xp[j] - x[j]
             fv = self.correction_n[j]
-            # Anti-windup: push harder while behind the plan; once past it, the extra push is
-            # also released with τ_v rather than only wound back by the (now opposite) error.
-            if fv * e < 0.0:
+            # Anti-windup: push harder while behind the plan; once past it (or relaxed, kv_dt = 0),
+            # the extra push is released with τ_v rather than wound back by the opposite error.
+            if fv * e < 0.0 or kv_dt == 0.0:
                 fv *= self._leak
-            fv += self._kv_dt * e
+            fv += kv_dt * e
             self.correction_n[j] = fv
             out.append(ff[j] + kh * e + bh * (vp[j] - v[j]) + fv)
         return out

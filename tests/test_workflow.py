@@ -35,7 +35,7 @@ def smoke(tmp_path_factory):
 
 
 def test_every_target_exists(smoke):
-    for name in ["fig06", "fig07", "fig08", "fig09"]:
+    for name in ["fig06", "fig07", "fig08", "fig09", "fig10", "fig11"]:
         for ext in ("png", "pdf"):
             path = smoke / "figures" / f"{name}.{ext}"
             assert path.stat().st_size > 10_000, path
@@ -44,8 +44,10 @@ def test_every_target_exists(smoke):
     assert (smoke / "report.html").stat().st_size > 100_000
     for setup in "AB":
         for case in ["NC", "C", "CD", "P", "PD"]:
-            assert (smoke / "runs" / setup / case / "seed0.mcap").exists()
-            assert (smoke / "runs" / setup / case / "seed0.log").exists()
+            assert (smoke / "runs" / setup / "sec5" / case / "seed0.mcap").exists()
+            assert (smoke / "runs" / setup / "sec5" / case / "seed0.log").exists()
+        for case in ["alpha_N", "alpha_H", "algFC2"]:
+            assert (smoke / "runs" / setup / "sec6" / case / "seed0.mcap").exists()
 
 
 def test_tables_have_the_expected_rows(smoke):
@@ -62,6 +64,11 @@ def test_tables_have_the_expected_rows(smoke):
     assert set(summary_b["direction"]) == {"+x", "+y", "-x", "-y"}
     assert set(summary_b["n"]) == {3}
     assert len(pd.read_csv(smoke / "tables" / "B_ttests.csv")) == 10 * 4
+    for setup in "AB":
+        sec6 = pd.read_csv(smoke / "tables" / f"{setup}_sec6_summary.csv")
+        assert list(sec6["case"]) == ["alpha_N", "alpha_H", "algFC2"]
+        assert set(sec6["n"]) == {2}  # smoke: two movements
+        assert len(pd.read_csv(smoke / "tables" / f"{setup}_sec6_ttests.csv")) == 3
 
 
 def test_dry_run_of_the_default_config_is_consistent():

@@ -4,15 +4,27 @@
 
 seeds: [0]                    # one session per case: 30 cycles give the paper's n = 30 windows a direction
 cases: [NC, C, CD, P, PD]     # Sec. 5
+sec6_cases: [alpha_N, alpha_H, algFC2]  # Sec. 6.2
 control_period_s: 0.001       # T, Sec. 5 ("T = 0.001 s")
 
 experiment:
   n_cycles: 30                # Sec. 5.1: 30 cycles of square-wave-like motion
   window_s: 1.5               # Sec. 5.1: peaks over constant 1.5 s intervals (one metronome beat)
 
+sec6:
+  n_movements: 10             # issue #6: ten movements a run, alternating directions, so that the figures are statistics
+  movement_period_s: 5.0      # chosen: a 0.6 s movement and a hold of about 4 s, long enough to see whether the device comes to rest
+  rest_window_s: 0.5          # issue #6: "at rest" = no encoder count change for 0.5 s
+  rest_band_m: 1.0e-5         # chosen: the end-effector "at rest" within 10 µm (two counts of Setup A), far below what a person sees
+  hold:
+    relax_after_s: 0.3        # chosen: about a reaction time after the movement's planned end
+    stiffness_n_per_m: 100.0  # Mussa-Ivaldi 1985, Tsuji 1995: a relaxed arm sits at the bottom of the 100–1000 N/m range
+    damping_n_s_per_m: 5.0    # Tsuji 1995: the bottom of the 5–50 N s/m range
+
 figures:
   fig06_first_window: 30      # chosen: Fig. 6's "typical cycle" is the one starting at beat 30, mid-session
   fig08_first_window: 60      # chosen: Fig. 8's square starting at beat 60, mid-session
+  sec6_movement: 4            # chosen: Figs. 10 and 11 show the fifth movement and its hold
 
 setup_a:
   plant:
@@ -66,6 +78,9 @@ setup_b:
     rate_w: 0.01                               # R_W, Sec. 6.2
     velocity_threshold_rad_per_s: 0.005        # V_W, Sec. 6.2
     dither_ratio: 0.2                          # R_d, Sec. 6.2
+    points_m: [[0.40, -0.05, 0.30], [0.40, 0.05, 0.30]]  # chosen: 0.10 m across the front, mostly a rotation of joint 0
+    lock_stiffness_nm_per_rad: 5000.0          # chosen: a stiff local angle controller (motor side): 1 count of joint 1 ≈ 2 mN m
+    lock_damping_nm_s_per_rad: 20.0            # chosen: damps the locked joints' drive modes
   experiment:
     square_side_m: 0.10                        # chosen: as Setup A's stroke
     first_corner_m: [0.35, -0.05, 0.30]        # chosen: in front of the arm, 3 cm below the shoulder, well inside the 0.53 m reach

@@ -1,6 +1,6 @@
 # Shared helpers: target lists and input functions. No rule lives here.
 
-SIM_KEYS = ("control_period_s", "experiment", "setup_a", "setup_b", "hand")
+SIM_KEYS = ("control_period_s", "experiment", "sec6", "setup_a", "setup_b", "hand")
 
 
 def sim_config():
@@ -8,28 +8,32 @@ def sim_config():
     return {key: config[key] for key in SIM_KEYS}
 
 
-def runs(setup, seeds=None):
-    """Every run log of a setup: one per configured case and seed."""
+def _per_run(pattern, setup, experiment="sec5", seeds=None):
+    """``pattern`` expanded over the configured cases and seeds of a setup and experiment."""
     seeds = config["seeds"] if seeds is None else seeds
-    return expand(
-        "results/runs/{setup}/{case}/seed{seed}.mcap",
-        setup=setup,
-        case=config["cases"],
-        seed=seeds,
-    )
+    cases = config["cases"] if experiment == "sec5" else config["sec6_cases"]
+    return expand(pattern, setup=setup, experiment=experiment, case=cases, seed=seeds)
+
+
+def runs(setup, seeds=None, experiment="sec5"):
+    """Every run log of a setup and experiment: one per configured case and seed."""
+    return _per_run("results/runs/{setup}/{experiment}/{case}/seed{seed}.mcap", setup, experiment, seeds)
 
 
 def peak_tables(wildcards):
-    """Every per-run peak table of the setup in ``wildcards``."""
-    return [
-        path.replace("results/runs/", "results/peaks/").replace(".mcap", ".csv")
-        for path in runs(wildcards.setup)
-    ]
+    """Every per-run peak table (Sec. 5) of the setup in ``wildcards``."""
+    return _per_run("results/peaks/{setup}/{case}/seed{seed}.csv", wildcards.setup)
+
+
+def sec6_tables(wildcards):
+    """Every per-run Sec. 6 metric table of the setup in ``wildcards``."""
+    return _per_run("results/sec6/{setup}/{case}/seed{seed}.csv", wildcards.setup, "sec6")
 
 
 def tables(setup):
-    """The pooled tables of a setup."""
-    return expand("results/tables/{setup}_{kind}.csv", setup=setup, kind=["peaks", "summary", "ttests", "tracking"])
+    """The pooled tables of a setup: Sec. 5 and Sec. 6."""
+    kinds = ["peaks", "summary", "ttests", "tracking", "sec6_metrics", "sec6_summary", "sec6_ttests"]
+    return expand("results/tables/{setup}_{kind}.csv", setup=setup, kind=kinds)
 
 
 def figure(name):
@@ -37,6 +41,6 @@ def figure(name):
     return [f"results/figures/{name}.png", f"results/figures/{name}.pdf"]
 
 
-def first_seed_runs(setup):
+def first_seed_runs(setup, experiment="sec5"):
     """One log per configured case, of the first seed: what a 'typical cycle' figure shows."""
-    return runs(setup, seeds=config["seeds"][:1])
+    return runs(setup, seeds=config["seeds"][:1], experiment=experiment)

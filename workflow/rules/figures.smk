@@ -56,3 +56,37 @@ rule fig09:
         "results/figures/fig09.log",
     script:
         "../scripts/fig09.py"
+
+
+rule fig10:
+    """Fig. 10: one movement and its hold on Setup A for alpha_N, alpha_H and algFC2, with the metrics."""
+    input:
+        logs=first_seed_runs("A", experiment="sec6"),
+        summary="results/tables/A_sec6_summary.csv",
+    output:
+        png=report("results/figures/fig10.png", caption="../report/fig10.rst", category="Setup A"),
+        pdf="results/figures/fig10.pdf",
+    log:
+        "results/figures/fig10.log",
+    params:
+        movement=config["figures"]["sec6_movement"],
+        period_s=config["sec6"]["movement_period_s"],
+    script:
+        "../scripts/fig10.py"
+
+
+rule fig11:
+    """Fig. 11: one movement and its hold on Setup B for alpha_N, alpha_H and algFC2, with the metrics."""
+    input:
+        logs=first_seed_runs("B", experiment="sec6"),
+        summary="results/tables/B_sec6_summary.csv",
+    output:
+        png=report("results/figures/fig11.png", caption="../report/fig11.rst", category="Setup B"),
+        pdf="results/figures/fig11.pdf",
+    log:
+        "results/figures/fig11.log",
+    params:
+        movement=config["figures"]["sec6_movement"],
+        period_s=config["sec6"]["movement_period_s"],
+    script:
+        "../scripts/fig11.py"

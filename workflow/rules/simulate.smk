@@ -1,13 +1,14 @@
 rule simulate:
-    """One experimenter session on a setup with a compensator case (sims.experiment)."""
+    """One experimenter session on a setup, experiment and compensator case (sims.experiment)."""
     output:
-        "results/runs/{setup}/{case}/seed{seed}.mcap",
+        "results/runs/{setup}/{experiment}/{case}/seed{seed}.mcap",
     log:
-        "results/runs/{setup}/{case}/seed{seed}.log",
+        "results/runs/{setup}/{experiment}/{case}/seed{seed}.log",
     params:
         config=sim_config(),
     wildcard_constraints:
         setup="[AB]",
+        experiment="sec5|sec6",
         seed=r"\d+",
     script:
         "../scripts/simulate.py"

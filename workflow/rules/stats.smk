@@ -13,6 +13,20 @@ rule stats:
         "../scripts/stats.py"
 
 
+rule sec6_stats:
+    """Sec. 6.2: pooled metrics, their summary per case, and t-tests of the peaks (analysis.sec6_tables)."""
+    input:
+        sec6_tables,
+    output:
+        metrics="results/tables/{setup}_sec6_metrics.csv",
+        summary=report("results/tables/{setup}_sec6_summary.csv", caption="../report/sec6_summary.rst", category="Tables"),
+        ttests=report("results/tables/{setup}_sec6_ttests.csv", caption="../report/ttests.rst", category="Tables"),
+    log:
+        "results/tables/{setup}_sec6_stats.log",
+    script:
+        "../scripts/sec6_stats.py"
+
+
 rule tables:
     """Every setup's tables."""
     input:

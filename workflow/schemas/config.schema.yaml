@@ -26,6 +26,12 @@ properties:
     items: {enum: [NC, C, CD, P, PD, alpha_N, alpha_H, algFC2]}
     minItems: 1
     default: [NC, C, CD, P, PD]
+  sec6_cases:
+    description: Cases of Sec. 6.2 to run.
+    type: array
+    items: {enum: [NC, C, CD, P, PD, alpha_N, alpha_H, algFC2]}
+    minItems: 1
+    default: [alpha_N, alpha_H, algFC2]
   control_period_s:
     description: T (s), the sampling interval of the controller (Sec. 5).
     $ref: "#/$defs/positive"
@@ -47,6 +53,48 @@ properties:
         $ref: "#/$defs/positive"
         default: 1.5
 
+  sec6:
+    description: The Sec. 6.2 experiment (point to point, then a light hold), shared by the setups.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      n_movements:
+        description: Movements per session, alternating between the two points.
+        type: integer
+        minimum: 1
+        default: 10
+      movement_period_s:
+        description: (s) Time from one movement's start to the next (movement plus hold).
+        $ref: "#/$defs/positive"
+        default: 5.0
+      rest_window_s:
+        description: (s) The device is at rest once its encoder has not changed for this long.
+        $ref: "#/$defs/positive"
+        default: 0.5
+      rest_band_m:
+        description: (m) The end-effector is at rest once it stays within this band for rest_window_s.
+        $ref: "#/$defs/positive"
+        default: 1.0e-5
+      hold:
+        description: The light hold after each movement (sims.hand.HoldParams).
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          relax_after_s:
+            description: (s) Delay from a movement's planned end to the relaxed hold.
+            $ref: "#/$defs/nonnegative"
+            default: 0.3
+          stiffness_n_per_m:
+            description: (N/m) Endpoint stiffness of the relaxed hold.
+            $ref: "#/$defs/nonnegative"
+            default: 100.0
+          damping_n_s_per_m:
+            description: (N s/m) Endpoint damping of the relaxed hold.
+            $ref: "#/$defs/nonnegative"
+            default: 5.0
+
   figures:
     description: Settings of the figures only (they never rerun a simulation).
     type: object
@@ -63,6 +111,11 @@ properties:
         type: integer
         minimum: 0
         default: 60
+      sec6_movement:
+        description: Index of the movement (and its hold) that Figs. 10 and 11 show.
+        type: integer
+        minimum: 0
+        default: 4
 
   setup_a:
     description: Setup A, the belt-driven ball-screw stage.
@@ -293,8 +346,31 @@ properties:
         description: On-line α (Sec. 6.2) on Setup B.
         type: object
         additionalProperties: false
-        required: [alpha_nominal_per_s, alpha_high_per_s, rate_w, velocity_threshold_rad_per_s, dither_ratio]
+        required:
+          - alpha_nominal_per_s
+          - alpha_high_per_s
+          - rate_w
+          - velocity_threshold_rad_per_s
+          - dither_ratio
+          - points_m
+          - lock_stiffness_nm_per_rad
+          - lock_damping_nm_s_per_rad
         properties:
+          points_m:
+            description: (m) The two points (x, y, z in the base frame) the grip moves between.
+            type: array
+            items: {$ref: "#/$defs/number3"}
+            minItems: 2
+            maxItems: 2
+            default: [[0.40, -0.05, 0.30], [0.40, 0.05, 0.30]]
+          lock_stiffness_nm_per_rad:
+            description: (N m/rad) Stiffness of the local angle controllers that lock joints 1 and 2.
+            $ref: "#/$defs/positive"
+            default: 5000.0
+          lock_damping_nm_s_per_rad:
+            description: (N m s/rad) Damping of those controllers.
+            $ref: "#/$defs/nonnegative"
+            default: 20.0
           alpha_nominal_per_s:
             description: (1/s) α_N.
             $ref: "#/$defs/nonnegative"
