@@ -1,6 +1,8 @@
 # Reproduction of "Some Improvements in Elastoplastic Friction Compensator" in simulation.
 #
 # Path scheme of results/ (every output has its log beside it, same name, suffix .log):
+#   results/identified/<setup>.json, <setup>_pairs.csv, <setup>_ramp.csv   friction identified
+#                                                (Sec. 2.3) and the ramp test (Sec. 2.2): sims.identify
 #   results/runs/<setup>/<experiment>/<case>/seed<k>.mcap   one simulated session (python -m sims run);
 #                                                experiment: sec5 (metronome cycles) or sec6 (hold)
 #   results/peaks/<setup>/<case>/seed<k>.csv     a sec5 run's 1.5 s windowed force peaks (analysis.peaks)
@@ -8,10 +10,11 @@
 #   results/tables/<setup>_{peaks,summary,ttests,tracking}.csv   pooled peaks, mean ± sd, t-tests,
 #                                                and how well the experimenter tracks the markers
 #   results/tables/<setup>_sec6_{metrics,summary,ttests}.csv   the same for Sec. 6.2
-#   results/figures/figNN.{png,pdf}              one figure per target (fig06, fig07, ...)
+#   results/tables/identified_vs_true.csv        identified against true friction
+#   results/figures/figNN.{png,pdf}              one figure per target (fig03, fig04, fig06, ...)
 #   results/report.html                          snakemake --report results/report.html
 #
-# Targets: all (default), fig06 ... fig11, tables; a smoke run: --configfile workflow/config/smoke.yaml
+# Targets: all (default), fig03, fig04, fig06 ... fig11, tables; a smoke run: --configfile workflow/config/smoke.yaml
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -27,6 +30,7 @@ report: "workflow/report/workflow.rst"
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/identify.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/peaks.smk"
 include: "workflow/rules/stats.smk"
@@ -38,6 +42,9 @@ rule all:
     input:
         tables("A"),
         tables("B"),
+        "results/tables/identified_vs_true.csv",
+        figure("fig03"),
+        figure("fig04"),
         figure("fig06"),
         figure("fig07"),
         figure("fig08"),

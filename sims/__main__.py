@@ -34,15 +34,37 @@ def main(argv: list[str] | None = None) -> int:
         metavar="KEY=VALUE",
         help="override a config key, e.g. setup_a.plant.belt_stiffness_n_per_m=2e6",
     )
+    run.add_argument(
+        "--friction",
+        default=None,
+        help="identified friction JSON (sims.identify), needed when friction_source is identified",
+    )
     run.add_argument("--quiet", action="store_true", help="no progress line")
+    ident = sub.add_parser("identify", help="identify a setup's friction (Sec. 2.3, Fig. 4)")
+    ident.add_argument("--setup", required=True, help="A or B")
+    ident.add_argument("--out", required=True, help="the JSON file of the identified laws")
+    ident.add_argument("--pairs", required=True, help="the CSV file of the (velocity, force) pairs")
+    ident.add_argument("--config", default=None, help="config file (default: the workflow's)")
     args = parser.parse_args(argv)
 
-    from sims.experiment import run_to_file
-
     try:
+        if args.command == "identify":
+            from sims.identify import write_identified
+
+            write_identified(args.setup, load(args.config), args.out, args.pairs)
+            return 0
+        from sims.experiment import run_to_file
+
         config = load(args.config, args.overrides)
         run_to_file(
-            args.setup, args.case, args.seed, config, args.out, not args.quiet, args.experiment
+            args.setup,
+            args.case,
+            args.seed,
+            config,
+            args.out,
+            not args.quiet,
+            args.experiment,
+            args.friction,
         )
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)

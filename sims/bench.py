@@ -73,7 +73,8 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
     from sims.experiment import EXPERIMENTS, experimenter_params, run
     from sims.log import write_log
 
-    config = load(config_path)
+    # The plant's true friction: where the compensator's friction comes from costs nothing a step.
+    config = load(config_path, [f"setup_{setup.lower()}.compensator.friction_source=truth"])
     simulated_s = experimenter_params(config, setup).session_s
     t0 = time.perf_counter()
     log = run(setup, "PD", 0, config)
@@ -151,7 +152,7 @@ def bench_convergence(setup: str, config_path: str | None = None) -> None:
     """Print the convergence table of the physics step (one setup, all Sec. 5 cases)."""
     from sims.config import load
 
-    config = load(config_path)
+    config = load(config_path, [f"setup_{setup.lower()}.compensator.friction_source=truth"])
     n = config[f"setup_{setup.lower()}"]["plant"]["physics_substeps"]
     table = convergence_table(config, ["NC", "C", "CD", "P", "PD"], n, setup)
     print(f"Setup {setup}: mean peak force with {n} and {2 * n} physics steps per 1 ms tick")

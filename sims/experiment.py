@@ -115,16 +115,39 @@ def _settings(c: Mapping, s6: Mapping, laws: tuple[FrictionLaw, ...], T: float, 
     return settings, sec6
 
 
-def setup_a_compensator(config: Mapping, plant: SetupAParams, case: str) -> Compensator:
-    """The compensator of ``case`` on Setup A, with the plant's true friction (friction_source)."""
+def _friction(
+    config: Mapping, setup: str, case: str, truth: tuple[FrictionLaw, ...], identified
+) -> tuple[FrictionLaw, ...]:
+    """The friction laws the compensators use: identified (Sec. 2.3) or the plant's truth."""
+    source = config[f"setup_{setup.lower()}"]["compensator"]["friction_source"]
+    if source == "truth" or case == "NC":
+        return truth
+    if identified is None:
+        raise ConfigError(
+            f"setup_{setup.lower()}.compensator.friction_source = 'identified' needs the "
+            f"identified friction (--friction results/identified/{setup}.json, written by the "
+            "workflow's identify rule); or set it to 'truth'"
+        )
+    if len(identified) != len(truth):
+        raise ConfigError(
+            f"the friction file has {len(identified)} joints; Setup {setup} has {len(truth)}"
+        )
+    return tuple(identified)
+
+
+def setup_a_compensator(
+    config: Mapping, plant: SetupAParams, case: str, identified=None
+) -> Compensator:
+    """The compensator of ``case`` on Setup A, with the friction of ``friction_source``."""
     c = dict(config["setup_a"]["compensator"])
     c["stiffness"] = c["stiffness_n_per_m"]
     s6 = config["setup_a"]["sec6"]
-    law = FrictionLaw(
+    truth = FrictionLaw(
         plant.friction_positive_n,
         plant.friction_negative_n,
         PiecewiseLinear.linear(plant.viscous_friction_n_s_per_m),
     )
+    (law,) = _friction(config, "A", case, (truth,), identified)
     settings, sec6 = _settings(
         c, s6, (law,), config["control_period_s"], s6["velocity_threshold_m_per_s"]
     )
@@ -132,16 +155,23 @@ def setup_a_compensator(config: Mapping, plant: SetupAParams, case: str) -> Comp
 
 
 def setup_b_compensator(
-    config: Mapping, plant: SetupBParams, case: str, joints: tuple[int, ...] = (0, 1, 2)
+    config: Mapping,
+    plant: SetupBParams,
+    case: str,
+    joints: tuple[int, ...] = (0, 1, 2),
+    identified=None,
 ) -> Compensator:
-    """Independent compensators on Setup B's ``joints`` (Sec. 5.2), with the true friction."""
+    """Independent compensators on Setup B's ``joints`` (Sec. 5.2), with the friction of
+    ``friction_source``."""
     c = dict(config["setup_b"]["compensator"])
     c["stiffness"] = c["stiffness_nm_per_rad"]
     s6 = config["setup_b"]["sec6"]
-    laws = tuple(
-        FrictionLaw(plant.friction_nm[j], plant.friction_nm[j], PiecewiseLinear.linear(v))
-        for j, v in ((j, plant.viscous_friction_nm_s_per_rad[j]) for j in joints)
+    truth = tuple(
+        FrictionLaw(f, f, PiecewiseLinear.linear(v))
+        for f, v in zip(plant.friction_nm, plant.viscous_friction_nm_s_per_rad, strict=True)
     )
+    laws = _friction(config, "B", case, truth, identified)
+    laws = tuple(laws[j] for j in joints)
     settings, sec6 = _settings(
         c, s6, laws, config["control_period_s"], s6["velocity_threshold_rad_per_s"]
     )
@@ -163,7 +193,7 @@ class Session:
     weight_support_n: list[float]
 
 
-def build_setup_a(config: Mapping, case: str, seed: int) -> Session:
+def build_setup_a(config: Mapping, case: str, seed: int, identified=None) -> Session:
     """Sec. 5.1 on Setup A: 2 n_cycles movements between two markers, one per beat."""
     params = setup_a_params(config)
     hand_params = experimenter_params(config, "A")
@@ -173,7 +203,7 @@ def build_setup_a(config: Mapping, case: str, seed: int) -> Session:
     markers = (stroke * (np.arange(n_moves + 1) % 2))[:, None]  # 0, A, 0, A, ...
     plan = plan_session(hand_params, markers, rng, config["control_period_s"])
     m_h = hand_params.hand_mass_kg
-    comp = setup_a_compensator(config, params, case)
+    comp = setup_a_compensator(config, params, case, identified)
     plant = SetupA(params, extra_end_effector_mass_kg=m_h)
     # The experimenter has learned the mass it moves: motor side, end-effector and its own hand.
     hand = Experimenter(hand_params, plan, params.motor_mass_kg + params.end_effector_mass_kg + m_h)
@@ -181,7 +211,7 @@ def build_setup_a(config: Mapping, case: str, seed: int) -> Session:
     return Session(plant, comp, hand, plan, [support])
 
 
-def build_setup_b(config: Mapping, case: str, seed: int) -> Session:
+def build_setup_b(config: Mapping, case: str, seed: int, identified=None) -> Session:
     """Sec. 5.2 on Setup B: 4 n_cycles movements round a square in the horizontal plane."""
     params = setup_b_params(config)
     hand_params = experimenter_params(config, "B")
@@ -193,7 +223,7 @@ def build_setup_b(config: Mapping, case: str, seed: int) -> Session:
     rng = np.random.default_rng(seed)
     plan = plan_session(hand_params, markers, rng, config["control_period_s"])
     m_h = hand_params.hand_mass_kg
-    comp = setup_b_compensator(config, params, case)
+    comp = setup_b_compensator(config, params, case, identified=identified)
     plant = SetupB(params, extra_grip_mass_kg=m_h)
     try:
         q0 = plant.inverse_kinematics(markers[0], exp["initial_guess_rad"])
@@ -267,7 +297,7 @@ def sec6_experimenter(config: Mapping) -> tuple[ExperimenterParams, HoldParams]:
     return ExperimenterParams(**hand, n_movements=s6["n_movements"]), HoldParams(**s6["hold"])
 
 
-def build_sec6_a(config: Mapping, case: str, seed: int) -> Session:
+def build_sec6_a(config: Mapping, case: str, seed: int, identified=None) -> Session:
     """Sec. 6.2 on Setup A: point to point along the stage, then a light hold, alternating."""
     params = setup_a_params(config)
     hand_params, hold = sec6_experimenter(config)
@@ -277,7 +307,7 @@ def build_sec6_a(config: Mapping, case: str, seed: int) -> Session:
         hand_params, markers, np.random.default_rng(seed), config["control_period_s"]
     )
     m_h = hand_params.hand_mass_kg
-    comp = setup_a_compensator(config, params, case)
+    comp = setup_a_compensator(config, params, case, identified)
     plant = SetupA(params, extra_end_effector_mass_kg=m_h)
     ff = params.motor_mass_kg + params.end_effector_mass_kg + m_h
     hand = Experimenter(hand_params, plan, ff, hold)
@@ -285,7 +315,7 @@ def build_sec6_a(config: Mapping, case: str, seed: int) -> Session:
     return Session(plant, comp, hand, plan, [support])
 
 
-def build_sec6_b(config: Mapping, case: str, seed: int) -> Session:
+def build_sec6_b(config: Mapping, case: str, seed: int, identified=None) -> Session:
     """Sec. 6.2 on Setup B: joint 0 only (the others locked), between two points, then a hold."""
     params = setup_b_params(config)
     hand_params, hold = sec6_experimenter(config)
@@ -296,7 +326,7 @@ def build_sec6_b(config: Mapping, case: str, seed: int) -> Session:
         hand_params, markers, np.random.default_rng(seed), config["control_period_s"]
     )
     m_h = hand_params.hand_mass_kg
-    inner = setup_b_compensator(config, params, case, joints=(0,))
+    inner = setup_b_compensator(config, params, case, joints=(0,), identified=identified)
     comp = LockedJoints(
         inner,
         3,
@@ -397,7 +427,7 @@ def closed_loop(
 
 #: (setup, experiment) → the builder of its session: ``sec5`` is Sec. 5's metronome-paced
 #: cycles, ``sec6`` Sec. 6.2's point-to-point movements with a hold.
-EXPERIMENTS: dict[tuple[str, str], Callable[[Mapping, str, int], Session]] = {
+EXPERIMENTS: dict[tuple[str, str], Callable[..., Session]] = {
     ("A", "sec5"): build_setup_a,
     ("B", "sec5"): build_setup_b,
     ("A", "sec6"): build_sec6_a,
@@ -420,8 +450,12 @@ def run(
     config: Mapping,
     progress: Progress | None = None,
     experiment: str = "sec5",
+    friction_file: str | Path | None = None,
 ) -> RunLog:
-    """Run one session; the config is validated first, so bad input fails before any physics."""
+    """Run one session; the config is validated first, so bad input fails before any physics.
+
+    ``friction_file`` is the identified friction (sims.identify) for friction_source = identified.
+    """
     if setup not in SETUPS:
         raise ConfigError(f"setup = {setup!r} is not known; allowed: {', '.join(SETUPS)}")
     experiments = sorted({e for _, e in EXPERIMENTS})
@@ -434,7 +468,12 @@ def run(
         raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}")
     if not (isinstance(seed, int) and seed >= 0):
         raise ConfigError(f"seed = {seed!r} is not allowed: it must be an integer ≥ 0")
-    session = EXPERIMENTS[setup, experiment](config, case, seed)
+    identified = None
+    if friction_file is not None:
+        from sims.identify import laws_from_json
+
+        identified = laws_from_json(friction_file)
+    session = EXPERIMENTS[setup, experiment](config, case, seed, identified)
     try:
         topics = closed_loop(session, config["control_period_s"], progress)
     finally:
@@ -444,6 +483,7 @@ def run(
         "experiment": experiment,
         "case": case,
         "seed": seed,
+        "friction_file": None if friction_file is None else str(friction_file),
         "package_version": version("elastoplastic-fc-repro"),
         "config": dict(config),
     }
@@ -458,13 +498,14 @@ def run_to_file(
     out: str | Path,
     show_progress: bool = True,
     experiment: str = "sec5",
+    friction_file: str | Path | None = None,
 ) -> RunLog:
     """Run one session and write its MCAP log to ``out`` (atomically)."""
     progress = None
     if show_progress and setup in SETUPS and experiment in ("sec5", "sec6"):
         total = session_s(config, setup, experiment)
         progress = Progress(f"{setup}/{experiment}/{case}/seed{seed}", total)
-    log = run(setup, case, seed, config, progress, experiment)
+    log = run(setup, case, seed, config, progress, experiment, friction_file)
     if progress is not None:
         progress.done()
     write_log(out, log.config, log.time_s, log.topics)

@@ -117,7 +117,8 @@ def test_fig3_staircase_step(params):
     assert steps[0] == pytest.approx(expected, rel=0.01)  # nothing below one count (Fig. 3a)
 
 
-SMALL = ["experiment.n_cycles=2"]
+TRUTH = [f"setup_{s}.compensator.friction_source=truth" for s in "ab"]
+SMALL = ["experiment.n_cycles=2", *TRUTH]
 
 
 def test_same_seed_identical_log_message_by_message(tmp_path):
@@ -218,6 +219,8 @@ def test_cli_runs_and_reports_bad_input(tmp_path):
         "0",
         "--set",
         "experiment.n_cycles=1",
+        "--set",
+        TRUTH[0],
     ]
     ok = subprocess.run([*base, "--case", "PD", "--out", str(out)], capture_output=True, text=True)
     assert ok.returncode == 0, ok.stderr
@@ -227,6 +230,13 @@ def test_cli_runs_and_reports_bad_input(tmp_path):
     )
     assert bad.returncode == 2
     assert "case = 'XD' is not known" in bad.stderr
+    # the default friction_source is 'identified': without the file the run says what it needs
+    base[-1] = "setup_a.compensator.friction_source=identified"
+    need = subprocess.run(
+        [*base, "--case", "PD", "--out", str(tmp_path / "z.mcap")], capture_output=True, text=True
+    )
+    assert need.returncode == 2
+    assert "friction_source = 'identified' needs the identified friction" in need.stderr
     assert not (tmp_path / "y.mcap").exists()
 
 
@@ -237,7 +247,7 @@ def test_halving_the_physics_step_does_not_change_the_peaks():
     which is not chaotic, by less than 1 %."""
     from sims.bench import convergence_table
 
-    table = convergence_table(load(), ["NC", "C", "CD", "P", "PD"], 4)
+    table = convergence_table(load(None, TRUTH), ["NC", "C", "CD", "P", "PD"], 4)
     assert (table["p_welch"] > 0.01).all(), table
     assert (table.loc[table["case"] == "NC", "change_pct"].abs() < 1.0).all(), table
 
@@ -251,7 +261,7 @@ def test_static_state_stable_with_end_effector_held(params, case):
     plant = SetupA(params)
     try:
         plant.set_coulomb_friction(1e4)
-        comp = setup_a_compensator(load(), params, case)
+        comp = setup_a_compensator(load(None, TRUTH), params, case)
         plant.reset(12e-6, 0.0)
         comp.reset([0.0])
         fs, static = [], []

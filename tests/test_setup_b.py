@@ -137,7 +137,8 @@ def test_reflected_inertia_and_links(params):
         plant.close()
 
 
-SMALL = ["experiment.n_cycles=1"]
+TRUTH = [f"setup_{s}.compensator.friction_source=truth" for s in "ab"]
+SMALL = ["experiment.n_cycles=1", *TRUTH]
 
 
 def test_same_seed_identical_log(tmp_path):

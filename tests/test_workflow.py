@@ -35,13 +35,17 @@ def smoke(tmp_path_factory):
 
 
 def test_every_target_exists(smoke):
-    for name in ["fig06", "fig07", "fig08", "fig09", "fig10", "fig11"]:
+    for name in ["fig03", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"]:
         for ext in ("png", "pdf"):
             path = smoke / "figures" / f"{name}.{ext}"
             assert path.stat().st_size > 10_000, path
         assert (smoke / "figures" / f"{name}.log").exists()
     assert (smoke / "figures" / "fig06.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert (smoke / "report.html").stat().st_size > 100_000
+    for setup in "AB":  # the compensated runs took the identified friction as input
+        assert (smoke / "identified" / f"{setup}.json").exists()
+    ident = pd.read_csv(smoke / "tables" / "identified_vs_true.csv")
+    assert len(ident) == 4 and (ident[["F_p_error_pct", "F_n_error_pct"]].abs() < 3).all().all()
     for setup in "AB":
         for case in ["NC", "C", "CD", "P", "PD"]:
             assert (smoke / "runs" / setup / "sec5" / case / "seed0.mcap").exists()

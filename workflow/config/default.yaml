@@ -21,6 +21,23 @@ sec6:
     stiffness_n_per_m: 100.0  # Mussa-Ivaldi 1985, Tsuji 1995: a relaxed arm sits at the bottom of the 100–1000 N/m range
     damping_n_s_per_m: 5.0    # Tsuji 1995: the bottom of the 5–50 N s/m range
 
+identification:
+  frequencies_hz: [0.5, 1.0, 2.0, 4.0]   # chosen: four speeds an octave apart, as the several frequencies of ref. [10]
+  cycles: 4                              # chosen: the first cycle is a transient and dropped; three pairs a direction remain
+  peak_window_s: 0.02                    # chosen: the encoder's velocity over 20 ms (4 counts at 1 cm/s on Setup A)
+  ramp:
+    rate_a_n_per_s: 10.0                 # chosen: slow against the belt mode; breakaway within about 4 s
+    rate_b_nm_per_s: 2.0                 # chosen: likewise for joint 0 of Setup B
+    max_duration_s: 20.0                 # chosen: a bound on the ramp test
+  setup_a:
+    amplitude: 0.02                      # (m) chosen: a limited range, as [10]; peak speeds 0.06–0.5 m/s
+    position_gain: 5.0e+4                # (N/m) chosen: stiff tracking on the motor side
+    velocity_gain: 500.0                 # (N s/m) chosen: damping ratio about 0.5 with the 4 kg moving
+  setup_b:
+    amplitude: [0.05, 0.05, 0.05]        # (rad) chosen: a limited range; peak speeds 0.16–1.3 rad/s
+    position_gain: 2000.0                # (N m/rad) chosen: stiff tracking on the motor side
+    velocity_gain: 50.0                  # (N m s/rad) chosen: well damped with the arm's inertia
+
 figures:
   fig06_first_window: 30      # chosen: Fig. 6's "typical cycle" is the one starting at beat 30, mid-session
   fig08_first_window: 60      # chosen: Fig. 8's square starting at beat 60, mid-session
@@ -44,7 +61,7 @@ setup_a:
     alpha_per_s: 20.0                    # α, Sec. 5.1
     dither_ratio: 1.0                    # R_d, Sec. 5.1
     dither_frequency_rad_per_s: 94.24777960769379  # Ω_d = 15 × 2π rad/s, Sec. 5.1
-    friction_source: truth               # F_p, F_n, Φ given to the compensator: the plant's true values
+    friction_source: identified          # F_p, F_n, Φ given to the compensator: identified (Sec. 2.3) or the plant's truth
   sec6:
     alpha_nominal_per_s: 20.0            # α_N, Sec. 6.2
     alpha_high_per_s: 500.0              # α_H, Sec. 6.2
@@ -71,7 +88,7 @@ setup_b:
     alpha_per_s: 20.0                          # α, Sec. 5.2
     dither_ratio: 0.3                          # R_d, Sec. 5.2
     dither_frequency_rad_per_s: 94.24777960769379  # Ω_d = 30π rad/s, Sec. 5.2
-    friction_source: truth                     # F_p, F_n, Φ given to the compensator: the plant's true values
+    friction_source: identified                # F_p, F_n, Φ given to the compensator: identified (Sec. 2.3) or the plant's truth
   sec6:
     alpha_nominal_per_s: 20.0                  # α_N, Sec. 6.2
     alpha_high_per_s: 500.0                    # α_H, Sec. 6.2

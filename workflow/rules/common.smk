@@ -15,6 +15,11 @@ def _per_run(pattern, setup, experiment="sec5", seeds=None):
     return expand(pattern, setup=setup, experiment=experiment, case=cases, seed=seeds)
 
 
+def identify_config():
+    """What identification reads: the plants and the identification's own settings."""
+    return {**sim_config(), "identification": config["identification"]}
+
+
 def runs(setup, seeds=None, experiment="sec5"):
     """Every run log of a setup and experiment: one per configured case and seed."""
     return _per_run("results/runs/{setup}/{experiment}/{case}/seed{seed}.mcap", setup, experiment, seeds)
@@ -44,3 +49,11 @@ def figure(name):
 def first_seed_runs(setup, experiment="sec5"):
     """One log per configured case, of the first seed: what a 'typical cycle' figure shows."""
     return runs(setup, seeds=config["seeds"][:1], experiment=experiment)
+
+
+def identified_friction(wildcards):
+    """The identified friction a run's compensator needs: none for NC or with friction_source truth."""
+    source = config[f"setup_{wildcards.setup.lower()}"]["compensator"]["friction_source"]
+    if wildcards.case == "NC" or source == "truth":
+        return []
+    return [f"results/identified/{wildcards.setup}.json"]

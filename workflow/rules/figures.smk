@@ -1,3 +1,33 @@
+rule fig03:
+    """Fig. 3: presliding displacement under a force ramp, Setup A and joint 0 of Setup B."""
+    input:
+        ramp_a="results/identified/A_ramp.csv",
+        ramp_b="results/identified/B_ramp.csv",
+    output:
+        png=report("results/figures/fig03.png", caption="../report/fig03.rst", category="Identification"),
+        pdf="results/figures/fig03.pdf",
+    log:
+        "results/figures/fig03.log",
+    script:
+        "../scripts/fig03.py"
+
+
+rule fig04:
+    """Fig. 4: the identified rate-dependent friction with its (velocity, force) pairs."""
+    input:
+        laws=expand("results/identified/{setup}.json", setup=["A", "B"]),
+        pairs=expand("results/identified/{setup}_pairs.csv", setup=["A", "B"]),
+    output:
+        png=report("results/figures/fig04.png", caption="../report/fig04.rst", category="Identification"),
+        pdf="results/figures/fig04.pdf",
+    log:
+        "results/figures/fig04.log",
+    params:
+        config=sim_config(),
+    script:
+        "../scripts/fig04.py"
+
+
 rule fig06:
     """Fig. 6: one typical cycle of Setup A for the five cases."""
     input:

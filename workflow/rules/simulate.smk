@@ -1,5 +1,7 @@
 rule simulate:
     """One experimenter session on a setup, experiment and compensator case (sims.experiment)."""
+    input:
+        friction=identified_friction,
     output:
         "results/runs/{setup}/{experiment}/{case}/seed{seed}.mcap",
     log:

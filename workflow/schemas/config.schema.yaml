@@ -95,6 +95,64 @@ properties:
             $ref: "#/$defs/nonnegative"
             default: 5.0
 
+  identification:
+    description: The presliding ramp test (Fig. 3) and the friction identification (Fig. 4), sims.identify.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      frequencies_hz:
+        description: (Hz) Frequencies of the sinusoidal position-controlled cycles.
+        type: array
+        items: {$ref: "#/$defs/positive"}
+        minItems: 2
+        default: [0.5, 1.0, 2.0, 4.0]
+      cycles:
+        description: Cycles per frequency; the first is dropped as a transient.
+        type: integer
+        minimum: 2
+        default: 4
+      peak_window_s:
+        description: (s) Window of the encoder velocity and force average at each velocity peak.
+        $ref: "#/$defs/positive"
+        default: 0.02
+      ramp:
+        description: The ramp test of Fig. 3.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          rate_a_n_per_s:
+            description: (N/s) Ramp rate of the actuator force on Setup A.
+            $ref: "#/$defs/positive"
+            default: 10.0
+          rate_b_nm_per_s:
+            description: (N m/s) Ramp rate of the motor torque on joint 0 of Setup B.
+            $ref: "#/$defs/positive"
+            default: 2.0
+          max_duration_s:
+            description: (s) Longest ramp.
+            $ref: "#/$defs/positive"
+            default: 20.0
+      setup_a:
+        description: Setup A's identification cycles.
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          amplitude: {description: (m) Amplitude of the position cycles., $ref: "#/$defs/positive", default: 0.02}
+          position_gain: {description: (N/m) Position gain of the identification controller., $ref: "#/$defs/positive", default: 5.0e+4}
+          velocity_gain: {description: (N s/m) Velocity gain of the identification controller., $ref: "#/$defs/nonnegative", default: 500.0}
+      setup_b:
+        description: Setup B's identification cycles (per joint, the others held).
+        type: object
+        additionalProperties: false
+        default: {}
+        properties:
+          amplitude: {description: (rad) Amplitude of the position cycles per joint., $ref: "#/$defs/positive3", default: [0.05, 0.05, 0.05]}
+          position_gain: {description: (N m/rad) Position gain of the identification controller., $ref: "#/$defs/positive", default: 2000.0}
+          velocity_gain: {description: (N m s/rad) Velocity gain of the identification controller., $ref: "#/$defs/nonnegative", default: 50.0}
+
   figures:
     description: Settings of the figures only (they never rerun a simulation).
     type: object
@@ -209,9 +267,9 @@ properties:
             type: number
             default: 94.24777960769379
           friction_source:
-            description: Where the compensator's F_p, F_n and Φ come from; 'truth' is the plant's own values.
-            enum: [truth]
-            default: truth
+            description: Where the compensator's F_p, F_n and Φ come from; 'identified' by sims.identify (Sec. 2.3), 'truth' the plant's own values.
+            enum: [identified, truth]
+            default: identified
       sec6:
         description: On-line α (Sec. 6.2) on Setup A.
         type: object
@@ -339,9 +397,9 @@ properties:
             type: number
             default: 94.24777960769379
           friction_source:
-            description: Where the compensators' F_p, F_n and Φ come from; 'truth' is the plant's own values.
-            enum: [truth]
-            default: truth
+            description: Where the compensators' F_p, F_n and Φ come from; 'identified' by sims.identify (Sec. 2.3), 'truth' the plant's own values.
+            enum: [identified, truth]
+            default: identified
       sec6:
         description: On-line α (Sec. 6.2) on Setup B.
         type: object

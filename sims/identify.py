@@ -1,0 +1,217 @@
+"""Sec. 2.2–2.3 on the simulated devices: the presliding ramp test (Fig. 3) and the identification
+of rate-dependent friction (Fig. 4), using only what the real procedure could measure: the
+actuator's force command and the encoder.
+
+Identification follows the idea of the paper's reference [10] (Iwatani & Kikuuwe): the joint is
+position-controlled through sinusoidal cycles of a limited range at several frequencies; at the
+instants of peak velocity the commanded acceleration is zero, so there the actuator force, less the
+controller's own gravity compensation, is the friction force at that velocity. Each cycle gives one
+(velocity, force) pair per direction — the modification of Sec. 2.3, which keeps the two directions
+apart so that F_p ≠ F_n can be found. F_p and F_n are the two branches linearly extrapolated to
+v = 0; Φ is the rest, Φ(v) = f(v) − F_p for v > 0 and f(v) + F_n for v < 0, interpolated linearly
+between the pairs and extrapolated beyond (eq. 1).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import os
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from sims.compensator import FrictionLaw, PiecewiseLinear
+from sims.setup_a import SetupA
+from sims.setup_b import SetupB
+
+__all__ = [
+    "fit_friction_law",
+    "identify",
+    "law_to_json",
+    "laws_from_json",
+    "ramp_test",
+    "write_identified",
+]
+
+
+def _plant(setup: str, config: Mapping):
+    from sims.experiment import setup_a_params, setup_b_params
+
+    if setup == "A":
+        return SetupA(setup_a_params(config))
+    plant = SetupB(setup_b_params(config))
+    q0 = plant.inverse_kinematics(
+        config["setup_b"]["experiment"]["first_corner_m"],
+        config["setup_b"]["experiment"]["initial_guess_rad"],
+    )
+    plant.reset(q0)
+    plant.preload_gravity()
+    return plant
+
+
+def ramp_test(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
+    """Fig. 3: a slow ramp of actuator force (N or N·m) on one joint, no hand, up to breakaway.
+
+    Returns per tick the actuator force (beyond gravity compensation on Setup B) and the encoder
+    displacement from the start; stops 50 ms after the encoder has moved by 2000 counts (far
+    beyond any elastic presliding: 10 mm on Setup A, 20 times joint 0's twist at breakaway on B).
+    """
+    r = config["identification"]["ramp"]
+    rate = r["rate_a_n_per_s"] if setup == "A" else r["rate_b_nm_per_s"]
+    T = config["control_period_s"]
+    plant = _plant(setup, config)
+    try:
+        p0 = plant.encoder_reading()
+        rows, moved_at = [], None
+        limit = int(r["max_duration_s"] / T)
+        for k in range(limit):
+            force = rate * k * T
+            p = plant.encoder_reading()
+            u = [0.0] * plant.n_joints
+            u[joint] = force
+            u = plant.actuation(u, p)
+            rows.append((k * T, force, p[joint] - p0[joint]))
+            plant.apply(u, [0.0] * plant.n_axes)
+            res = _resolution(plant, joint)
+            if moved_at is None and abs(p[joint] - p0[joint]) > 2000 * res:
+                moved_at = k
+            if moved_at is not None and k > moved_at + round(0.05 / T):
+                break
+    finally:
+        plant.close()
+    return pd.DataFrame(rows, columns=["time_s", "actuator_force", "encoder_displacement"])
+
+
+def _resolution(plant, joint: int) -> float:
+    if isinstance(plant, SetupA):
+        return plant.params.encoder_resolution_m
+    return plant.params.encoder_resolution_rad[joint]
+
+
+def identify(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
+    """Run the sinusoidal position-control cycles on one joint; return the (velocity, force) pairs.
+
+    On Setup B the other joints are held by their own position controllers at the start pose.
+    """
+    c = config["identification"]
+    s = c[f"setup_{setup.lower()}"]
+    T = config["control_period_s"]
+    amplitude = s["amplitude"][joint] if isinstance(s["amplitude"], list) else s["amplitude"]
+    kp, kd = s["position_gain"], s["velocity_gain"]
+    half = max(1, round(c["peak_window_s"] / T / 2))
+    plant = _plant(setup, config)
+    pairs = []
+    try:
+        p_start = plant.encoder_reading()
+        for frequency in c["frequencies_hz"]:
+            w = 2 * math.pi * frequency
+            n_cycles = c["cycles"]
+            n = round(n_cycles / frequency / T)
+            times, pos, cmd = [], [], []
+            p_prev = plant.encoder_reading()
+            for k in range(n):
+                t = k * T
+                ref = [p_start[j] for j in range(plant.n_joints)]
+                vref = [0.0] * plant.n_joints
+                ref[joint] += amplitude * math.sin(w * t)
+                vref[joint] = amplitude * w * math.cos(w * t)
+                p = plant.encoder_reading()
+                v = [(p[j] - p_prev[j]) / T for j in range(plant.n_joints)]
+                f = [kp * (ref[j] - p[j]) + kd * (vref[j] - v[j]) for j in range(plant.n_joints)]
+                u = plant.actuation(f, p)
+                times.append(t)
+                pos.append(p[joint])
+                cmd.append(f[joint])  # the force beyond the controller's gravity compensation
+                plant.apply(u, [0.0] * plant.n_axes)
+                p_prev = p
+            times, pos, cmd = np.array(times), np.array(pos), np.array(cmd)
+            # the encoder's velocity over the peak window (a centred difference of 2·half ticks)
+            vel = np.full_like(pos, np.nan)
+            vel[half:-half] = (pos[2 * half :] - pos[: -2 * half]) / (2 * half * T)
+            # one positive and one negative velocity peak a cycle, found where the measured
+            # velocity is extreme (there the acceleration, and with it the inertia, vanishes);
+            # the first cycle is skipped (transient)
+            for m in range(1, n_cycles):
+                for sign, phase in ((+1, 0.0), (-1, 0.5)):
+                    centre = (m + phase) / frequency
+                    sel = np.flatnonzero(np.abs(times - centre) < 0.25 / frequency)
+                    sel = sel[np.isfinite(vel[sel])]
+                    i = sel[np.argmax(sign * vel[sel])]
+                    pairs.append(
+                        {
+                            "joint": joint,
+                            "frequency_hz": frequency,
+                            "cycle": m,
+                            "direction": sign,
+                            "velocity": float(vel[i]),
+                            "force": float(cmd[i - half : i + half + 1].mean()),
+                        }
+                    )
+    finally:
+        plant.close()
+    return pd.DataFrame(pairs)
+
+
+def fit_friction_law(pairs: pd.DataFrame) -> FrictionLaw:
+    """F_p, F_n and Φ from (velocity, force) pairs of one joint (eq. 1, Sec. 2.3).
+
+    The pairs of each frequency and direction are averaged first; each branch's two slowest points
+    are extrapolated linearly to v = 0 for F_p and F_n.
+    """
+    mean = pairs.groupby(["frequency_hz", "direction"])[["velocity", "force"]].mean().reset_index()
+    pos = mean[mean["direction"] > 0].sort_values("velocity")
+    neg = mean[mean["direction"] < 0].sort_values("velocity", ascending=False)
+    if len(pos) < 2 or len(neg) < 2:
+        raise ValueError("identification needs at least two frequencies")
+
+    def at_zero(branch: pd.DataFrame) -> float:
+        (v1, f1), (v2, f2) = branch[["velocity", "force"]].to_numpy()[:2]
+        return f1 - v1 * (f2 - f1) / (v2 - v1)
+
+    fp, fn = at_zero(pos), -at_zero(neg)
+    v = np.concatenate([neg["velocity"].to_numpy()[::-1], pos["velocity"].to_numpy()])
+    phi = np.concatenate([neg["force"].to_numpy()[::-1] + fn, pos["force"].to_numpy() - fp])
+    return FrictionLaw(max(fp, 0.0), max(fn, 0.0), PiecewiseLinear(tuple(v), tuple(phi)))
+
+
+def law_to_json(law: FrictionLaw) -> dict:
+    """A friction law as a JSON-able mapping (the units are the joint's: N and m/s, or N m and
+    rad/s)."""
+    return {
+        "F_p": law.positive,
+        "F_n": law.negative,
+        "phi_velocity": list(law.phi.velocity),
+        "phi_force": list(law.phi.force),
+    }
+
+
+def laws_from_json(path: str | os.PathLike) -> tuple[FrictionLaw, ...]:
+    """The identified friction laws of a setup, one per joint (see :func:`write_identified`)."""
+    with open(path) as f:
+        data = json.load(f)
+    return tuple(
+        FrictionLaw(
+            j["F_p"], j["F_n"], PiecewiseLinear(tuple(j["phi_velocity"]), tuple(j["phi_force"]))
+        )
+        for j in data["joints"]
+    )
+
+
+def write_identified(setup: str, config: Mapping, json_out: str, pairs_out: str) -> None:
+    """Identify every joint of a setup; write the laws (JSON) and the pairs (CSV)."""
+    joints = range(1 if setup == "A" else 3)
+    all_pairs = [identify(setup, config, j) for j in joints]
+    laws = [fit_friction_law(p) for p in all_pairs]
+    units = {"A": ("N", "m/s"), "B": ("N m", "rad/s")}[setup]
+    data = {
+        "setup": setup,
+        "units": {"force": units[0], "velocity": units[1]},
+        "joints": [law_to_json(law) for law in laws],
+    }
+    Path(json_out).parent.mkdir(parents=True, exist_ok=True)
+    with open(json_out, "w") as f:
+        json.dump(data, f, indent=2)
+    pd.concat(all_pairs, ignore_index=True).to_csv(pairs_out, index=False)

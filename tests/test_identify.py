@@ -1,0 +1,97 @@
+"""Identification (Sec. 2.3, Fig. 4) and the presliding ramp test (Sec. 2.2, Fig. 3)."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from sims.compensator import FrictionLaw, PiecewiseLinear
+from sims.config import load
+from sims.experiment import run, setup_a_params, setup_b_params
+from sims.identify import fit_friction_law, identify, law_to_json, ramp_test
+
+
+def phi_error_fraction(law: FrictionLaw, truth: FrictionLaw, v_max: float) -> float:
+    """max |Φ_identified − Φ_true| over ±v_max, as a fraction of Φ_true's range there."""
+    v = np.linspace(-v_max, v_max, 201)
+    ident = np.array([law.phi(x) for x in v])
+    true = np.array([truth.phi(x) for x in v])
+    return float(np.abs(ident - true).max() / np.ptp(true))
+
+
+def test_fit_recovers_a_known_law_exactly():
+    """Pairs drawn from f = 30 + 2 + 40 v (v > 0), −25 + 40 v (v < 0) give the law back."""
+    rows = []
+    for f_hz, v in zip((0.5, 1, 2), (0.1, 0.2, 0.4), strict=True):
+        rows += [
+            {"frequency_hz": f_hz, "direction": 1, "velocity": v, "force": 32 + 40 * v},
+            {"frequency_hz": f_hz, "direction": -1, "velocity": -v, "force": -25 - 40 * v},
+        ]
+    law = fit_friction_law(pd.DataFrame(rows))
+    assert law.positive == pytest.approx(32) and law.negative == pytest.approx(25)
+    assert law.phi(0.3) == pytest.approx(12) and law.phi(-0.8) == pytest.approx(-32)
+
+
+def test_identification_recovers_setup_a():
+    """Setup A's identified F_p and F_n within 3 %, Φ within 5 % of its range (issue #7)."""
+    config = load()
+    p = setup_a_params(config)
+    truth = FrictionLaw(
+        p.friction_positive_n,
+        p.friction_negative_n,
+        PiecewiseLinear.linear(p.viscous_friction_n_s_per_m),
+    )
+    pairs = identify("A", config)
+    law = fit_friction_law(pairs)
+    assert law.positive == pytest.approx(truth.positive, rel=0.03)
+    assert law.negative == pytest.approx(truth.negative, rel=0.03)
+    assert phi_error_fraction(law, truth, pairs["velocity"].abs().max()) < 0.05
+    assert set(law_to_json(law)) == {"F_p", "F_n", "phi_velocity", "phi_force"}
+
+
+@pytest.mark.parametrize("joint", [0, 1, 2])
+def test_identification_recovers_setup_b(joint):
+    config = load()
+    p = setup_b_params(config)
+    f = p.friction_nm[joint]
+    truth = FrictionLaw(f, f, PiecewiseLinear.linear(p.viscous_friction_nm_s_per_rad[joint]))
+    pairs = identify("B", config, joint)
+    law = fit_friction_law(pairs)
+    assert law.positive == pytest.approx(f, rel=0.03)
+    assert law.negative == pytest.approx(f, rel=0.03)
+    assert phi_error_fraction(law, truth, pairs["velocity"].abs().max()) < 0.05
+
+
+def test_ramp_staircase_setup_a():
+    """Fig. 3(a): no count below K_b · 5 µm, then one count every K_b · 5 µm newtons."""
+    config = load()
+    p = setup_a_params(config)
+    ramp = ramp_test("A", config)
+    counts = np.round(ramp["encoder_displacement"] / p.encoder_resolution_m).to_numpy()
+    force = ramp["actuator_force"].to_numpy()
+    steps = force[1:][np.diff(counts) > 0][:4]
+    step = p.belt_stiffness_n_per_m * p.encoder_resolution_m
+    assert steps[0] >= 6.0  # "zero as long as the actuator force is smaller than 6 N"
+    np.testing.assert_allclose(np.diff(steps), step, rtol=0.05)
+    assert force[-1] > p.friction_positive_n  # it ran to breakaway
+
+
+def test_ramp_presliding_visible_on_setup_b():
+    """Fig. 3(b): the fine encoder shows presliding well before breakaway."""
+    config = load()
+    ramp = ramp_test("B", config)
+    p = setup_b_params(config)
+    before = ramp[ramp["actuator_force"] < 0.5 * p.friction_nm[0]]
+    counts = before["encoder_displacement"].abs().max() / p.encoder_resolution_rad[0]
+    assert counts >= 10
+
+
+def test_runs_use_the_identified_file(tmp_path):
+    """friction_source = identified: the compensator takes F_p, F_n and Φ from the file."""
+    import json
+
+    path = tmp_path / "A.json"
+    law = {"F_p": 20.0, "F_n": 10.0, "phi_velocity": [-1.0, 1.0], "phi_force": [0.0, 0.0]}
+    path.write_text(json.dumps({"setup": "A", "joints": [law]}))
+    log = run("A", "C", 0, load(None, ["experiment.n_cycles=1"]), friction_file=path)
+    f_m = log.topics["/compensator"]["f_m"]
+    assert f_m.max() == pytest.approx(20.0) and f_m.min() == pytest.approx(-10.0)
