@@ -12,9 +12,10 @@
 #   results/tables/<setup>_sec6_{metrics,summary,ttests}.csv   the same for Sec. 6.2
 #   results/tables/identified_vs_true.csv        identified against true friction
 #   results/figures/figNN.{png,pdf}              one figure per target (fig03, fig04, fig06, ...)
+#   results/claims.{csv,md}                      the paper's claims checked (analysis.claims)
 #   results/report.html                          snakemake --report results/report.html
 #
-# Targets: all (default), fig03, fig04, fig06 ... fig11, tables; a smoke run: --configfile workflow/config/smoke.yaml
+# Targets: all (default), claims, fig03, fig04, fig06 ... fig11, tables; a smoke run: --configfile workflow/config/smoke.yaml
 from snakemake.utils import min_version, validate
 
 min_version("9.0")
@@ -35,6 +36,7 @@ include: "workflow/rules/simulate.smk"
 include: "workflow/rules/peaks.smk"
 include: "workflow/rules/stats.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/claims.smk"
 
 
 rule all:
@@ -43,6 +45,7 @@ rule all:
         tables("A"),
         tables("B"),
         "results/tables/identified_vs_true.csv",
+        "results/claims.csv",
         figure("fig03"),
         figure("fig04"),
         figure("fig06"),

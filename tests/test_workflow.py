@@ -83,3 +83,11 @@ def test_dry_run_of_the_default_config_is_consistent():
         text=True,
     )
     assert done.returncode == 0, done.stderr[-2000:]
+
+
+def test_readme_shows_the_committed_claims():
+    """The README's claims table is results/claims.md's, as committed (CI checks that one)."""
+    readme = (ROOT / "README.md").read_text()
+    claims = (ROOT / "results" / "claims.md").read_text()
+    block = readme.split("<!-- claims:start -->")[1].split("<!-- claims:end -->")[0].strip()
+    assert block == claims[claims.index("| id |") :].strip()
