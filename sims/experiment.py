@@ -211,6 +211,23 @@ def build_setup_a(config: Mapping, case: str, seed: int, identified=None) -> Ses
     return Session(plant, comp, hand, plan, [support])
 
 
+def _arm_at_start(
+    params: SetupBParams, hand_mass_kg: float, grip_m, guess_rad
+) -> tuple[SetupB, np.ndarray]:
+    """Setup B with the hand's mass at the grip, at rest at ``grip_m`` (springs carrying the
+    arm's weight), and the experimenter's learned inertia there: the arm's Cartesian inertia at
+    the start (rotors in) plus the hand's."""
+    plant = SetupB(params, extra_grip_mass_kg=hand_mass_kg)
+    try:
+        q0 = plant.inverse_kinematics(grip_m, guess_rad)
+        plant.reset(q0)
+        plant.preload_gravity()
+        return plant, plant.cartesian_inertia_kg(q0) + hand_mass_kg * np.eye(3)
+    except BaseException:
+        plant.close()
+        raise
+
+
 def build_setup_b(config: Mapping, case: str, seed: int, identified=None) -> Session:
     """Sec. 5.2 on Setup B: 4 n_cycles movements round a square in the horizontal plane."""
     params = setup_b_params(config)
@@ -224,16 +241,7 @@ def build_setup_b(config: Mapping, case: str, seed: int, identified=None) -> Ses
     plan = plan_session(hand_params, markers, rng, config["control_period_s"])
     m_h = hand_params.hand_mass_kg
     comp = setup_b_compensator(config, params, case, identified=identified)
-    plant = SetupB(params, extra_grip_mass_kg=m_h)
-    try:
-        q0 = plant.inverse_kinematics(markers[0], exp["initial_guess_rad"])
-        plant.reset(q0)
-        plant.preload_gravity()
-        # The learned inertia: the arm's Cartesian inertia at the start (rotors in) and the hand.
-        ff = plant.cartesian_inertia_kg(q0) + m_h * np.eye(3)
-    except BaseException:
-        plant.close()
-        raise
+    plant, ff = _arm_at_start(params, m_h, markers[0], exp["initial_guess_rad"])
     hand = Experimenter(hand_params, plan, ff)
     return Session(plant, comp, hand, plan, [0.0, 0.0, m_h * params.gravity_m_per_s2])
 
@@ -335,15 +343,7 @@ def build_sec6_b(config: Mapping, case: str, seed: int, identified=None) -> Sess
         s6b["lock_damping_nm_s_per_rad"],
         config["control_period_s"],
     )
-    plant = SetupB(params, extra_grip_mass_kg=m_h)
-    try:
-        q0 = plant.inverse_kinematics(markers[0], exp["initial_guess_rad"])
-        plant.reset(q0)
-        plant.preload_gravity()
-        ff = plant.cartesian_inertia_kg(q0) + m_h * np.eye(3)
-    except BaseException:
-        plant.close()
-        raise
+    plant, ff = _arm_at_start(params, m_h, markers[0], exp["initial_guess_rad"])
     hand = Experimenter(hand_params, plan, ff, hold)
     return Session(plant, comp, hand, plan, [0.0, 0.0, m_h * params.gravity_m_per_s2])
 

@@ -7,6 +7,7 @@ import sys
 
 import numpy as np
 import pytest
+from conftest import assert_identical_logs
 from mcap.reader import make_reader
 
 from sims.config import ConfigError, load
@@ -126,12 +127,7 @@ def test_same_seed_identical_log_message_by_message(tmp_path):
     a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
     run_to_file("A", "PD", 3, config, a, show_progress=False)
     run_to_file("A", "PD", 3, config, b, show_progress=False)
-    with open(a, "rb") as fa, open(b, "rb") as fb:
-        ma = list(make_reader(fa).iter_messages(log_time_order=False))
-        mb = list(make_reader(fb).iter_messages(log_time_order=False))
-    assert len(ma) == len(mb) > 0
-    for (_, ca, xa), (_, cb, xb) in zip(ma, mb, strict=True):
-        assert (ca.topic, xa.log_time, xa.data) == (cb.topic, xb.log_time, xb.data)
+    assert_identical_logs(a, b)
 
 
 def test_other_seed_other_session():

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from mcap.reader import make_reader
+from conftest import assert_identical_logs
 
 from sims.config import load
 from sims.experiment import run, run_to_file, setup_b_params
@@ -146,12 +146,7 @@ def test_same_seed_identical_log(tmp_path):
     a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
     run_to_file("B", "PD", 2, config, a, show_progress=False)
     run_to_file("B", "PD", 2, config, b, show_progress=False)
-    with open(a, "rb") as fa, open(b, "rb") as fb:
-        ma = list(make_reader(fa).iter_messages(log_time_order=False))
-        mb = list(make_reader(fb).iter_messages(log_time_order=False))
-    assert len(ma) == len(mb) > 0
-    for (_, ca, xa), (_, cb, xb) in zip(ma, mb, strict=True):
-        assert (ca.topic, xa.log_time, xa.data) == (cb.topic, xb.log_time, xb.data)
+    assert_identical_logs(a, b)
 
 
 def test_run_has_three_joints_and_a_3d_force():
