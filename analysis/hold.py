@@ -28,7 +28,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from analysis.peaks import _label, _vector
+from analysis.peaks import _arrays, _label, _vector
 
 __all__ = ["COLUMNS", "extract", "extract_file", "time_to_rest"]
 
@@ -63,13 +63,9 @@ def extract(
     rest_band_m: float,
 ) -> pd.DataFrame:
     """The Sec. 6.2 metrics of one run (see the module's definitions)."""
-    hand, sensor, truth = frames["/hand"], frames["/force_sensor"], frames["/truth"]
-    t = hand.index.to_numpy()
-    beat = hand["beat_index"].to_numpy()
-    planned = _vector(hand, "planned_position")
-    force = _vector(sensor, "force")
-    position = _vector(truth, "end_effector_position")
-    velocity = _vector(truth, "end_effector_velocity")
+    a = _arrays(frames)
+    t, beat, planned, force = a["t"], a["beat"], a["planned"], a["force"]
+    velocity, position = a["velocity"], a["position"]
     encoder = _vector(frames["/encoder"], "position")
     n = int(beat.max()) + 1
     first = [np.flatnonzero(beat == k)[0] for k in range(n)]

@@ -46,6 +46,24 @@ def _vector(frame: pd.DataFrame, field: str) -> np.ndarray:
     return frame[cols].to_numpy()
 
 
+def _arrays(frames: Mapping[str, pd.DataFrame]) -> dict[str, np.ndarray]:
+    """The per-tick arrays both peaks and hold metrics use, each of shape (n,) or (n, d)."""
+    hand, truth = frames["/hand"], frames["/truth"]
+    out = {
+        "t": hand.index.to_numpy(),
+        "beat": hand["beat_index"].to_numpy(),
+        "planned": _vector(hand, "planned_position"),
+        "force": _vector(frames["/force_sensor"], "force"),
+        "position": _vector(truth, "end_effector_position"),
+        "velocity": _vector(truth, "end_effector_velocity"),
+    }
+    if out["force"].shape[1] != out["planned"].shape[1]:
+        raise ValueError(
+            f"force has {out['force'].shape[1]} axes but the plan {out['planned'].shape[1]}"
+        )
+    return out
+
+
 def _label(u: np.ndarray) -> str:
     axis = int(np.argmax(np.abs(u)))
     return f"{'+' if u[axis] > 0 else '-'}{_AXES[axis]}"
@@ -63,15 +81,9 @@ def extract(config: Mapping, frames: Mapping[str, pd.DataFrame], window_s: float
     window_s
         The window length (s), 1.5 in Sec. 5.1.
     """
-    hand, sensor, truth = frames["/hand"], frames["/force_sensor"], frames["/truth"]
-    t = hand.index.to_numpy()
-    beat = hand["beat_index"].to_numpy()
-    planned = _vector(hand, "planned_position")
-    force = _vector(sensor, "force")
-    velocity = _vector(truth, "end_effector_velocity")
-    position = _vector(truth, "end_effector_position")
-    if force.shape[1] != planned.shape[1]:
-        raise ValueError(f"force has {force.shape[1]} axes but the plan {planned.shape[1]}")
+    a = _arrays(frames)
+    t, beat, planned, force = a["t"], a["beat"], a["planned"], a["force"]
+    velocity, position = a["velocity"], a["position"]
     rows = []
     for k in range(int(beat.max()) + 1):
         starts = np.flatnonzero(beat == k)

@@ -35,6 +35,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from sims.checks import require_positive
+
 __all__ = [
     "Experimenter",
     "ExperimenterParams",
@@ -64,17 +66,15 @@ class ExperimenterParams:
     correction_leak_s: float
 
     def __post_init__(self) -> None:
-        for name in (
+        positive = (
             "metronome_hz",
             "n_movements",
             "movement_duration_s",
             "hand_mass_kg",
             "correction_leak_s",
-        ):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v > 0):
-                raise ValueError(f"hand.{name} = {v!r} is not allowed: it must be > 0")
-        for name in (
+        )
+        require_positive("hand", self, positive)
+        nonnegative = (
             "lead_in_s",
             "movement_duration_cv",
             "asynchrony_sd_fraction",
@@ -82,10 +82,8 @@ class ExperimenterParams:
             "stiffness_n_per_m",
             "damping_n_s_per_m",
             "correction_gain_n_per_m_s",
-        ):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v >= 0):
-                raise ValueError(f"hand.{name} = {v!r} is not allowed: it must be ≥ 0")
+        )
+        require_positive("hand", self, nonnegative, zero_ok=True)
         if self.movement_duration_s >= self.beat_interval_s:
             raise ValueError(
                 f"hand.movement_duration_s = {self.movement_duration_s} is not allowed: "
@@ -205,10 +203,8 @@ class HoldParams:
     damping_n_s_per_m: float
 
     def __post_init__(self) -> None:
-        for name in ("relax_after_s", "stiffness_n_per_m", "damping_n_s_per_m"):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v >= 0):
-                raise ValueError(f"sec6.hold.{name} = {v!r} is not allowed: it must be ≥ 0")
+        names = ("relax_after_s", "stiffness_n_per_m", "damping_n_s_per_m")
+        require_positive("sec6.hold", self, names, zero_ok=True)
 
 
 class Experimenter:

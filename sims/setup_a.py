@@ -20,6 +20,8 @@ from importlib import resources
 
 import pybullet as pb
 
+from sims.checks import require_positive
+
 MOTOR_JOINT = 0
 END_EFFECTOR_JOINT = 1
 
@@ -51,29 +53,24 @@ class SetupAParams:
             "control_period_s",
             "physics_substeps",
         )
-        for name in positive:
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v > 0):
-                raise ValueError(f"setup_a.{name} = {v!r} is not allowed: it must be > 0")
-        for name in (
+        require_positive("setup_a.plant", self, positive)
+        nonnegative = (
             "belt_damping_ratio",
             "friction_positive_n",
             "friction_negative_n",
             "viscous_friction_n_s_per_m",
             "gravity_m_per_s2",
-        ):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v >= 0):
-                raise ValueError(f"setup_a.{name} = {v!r} is not allowed: it must be ≥ 0")
+        )
+        require_positive("setup_a.plant", self, nonnegative, zero_ok=True)
         bias = abs(self.friction_positive_n - self.friction_negative_n) / 2
         if bias > 0 and bias >= self.coulomb_n:
             raise ValueError(
-                "setup_a.friction_positive_n and friction_negative_n must be such that "
+                "setup_a.plant.friction_positive_n and friction_negative_n must be such that "
                 "|F_p − F_n|/2 < (F_p + F_n)/2 (the carriage must stick on its incline)"
             )
         if bias > 0 and bias > self.end_effector_mass_kg * self.gravity_m_per_s2:
             raise ValueError(
-                "setup_a: (F_p − F_n)/2 exceeds the end-effector's weight m_e g; "
+                "setup_a.plant: (F_p − F_n)/2 exceeds the end-effector's weight m_e g; "
                 "no incline can produce it"
             )
 

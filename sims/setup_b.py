@@ -20,6 +20,8 @@ from importlib import resources
 import numpy as np
 import pybullet as pb
 
+from sims.checks import require_positive
+
 LINK_JOINTS = (0, 1, 2)
 GRIP_LINK = 3
 ROTOR_JOINTS = (4, 5, 6)
@@ -42,27 +44,30 @@ class SetupBParams:
     physics_substeps: int
 
     def __post_init__(self) -> None:
-        for name in ("reduction", "joint_stiffness_nm_per_rad"):
-            for i, v in enumerate(getattr(self, name)):
-                if not (math.isfinite(v) and v > 0):
-                    raise ValueError(
-                        f"setup_b.plant.{name}[{i}] = {v!r} is not allowed: > 0 required"
-                    )
-        for name in ("friction_nm", "viscous_friction_nm_s_per_rad"):
-            for i, v in enumerate(getattr(self, name)):
-                if not (math.isfinite(v) and v >= 0):
-                    raise ValueError(
-                        f"setup_b.plant.{name}[{i}] = {v!r} is not allowed: ≥ 0 required"
-                    )
-        for name in (
-            "rotor_inertia_kg_m2",
-            "encoder_counts_per_rev",
-            "control_period_s",
-            "physics_substeps",
-        ):
-            v = getattr(self, name)
-            if not (math.isfinite(v) and v > 0):
-                raise ValueError(f"setup_b.plant.{name} = {v!r} is not allowed: > 0 required")
+        require_positive(
+            "setup_b.plant",
+            self,
+            (
+                "reduction",
+                "joint_stiffness_nm_per_rad",
+                "rotor_inertia_kg_m2",
+                "encoder_counts_per_rev",
+                "solver_inner_iterations",
+                "control_period_s",
+                "physics_substeps",
+            ),
+        )
+        require_positive(
+            "setup_b.plant",
+            self,
+            (
+                "friction_nm",
+                "viscous_friction_nm_s_per_rad",
+                "joint_damping_ratio",
+                "gravity_m_per_s2",
+            ),
+            zero_ok=True,
+        )
 
     @property
     def reflected_inertia_kg_m2(self) -> tuple[float, ...]:
