@@ -1,35 +1,89 @@
 """The paper's claims checked against the simulation, one row each (``results/claims.{csv,md}``).
 
-Verdicts, one rule for all (written from the paper's words before the numbers were read):
+Each claim is a :class:`Spec`: its id, section, the paper's words, the rule in words, the check
+that measures it and its named thresholds. A check returns an :class:`Outcome` from the workflow's
+tables by one of the rules of :mod:`analysis.rules` (written from the paper's words before the
+numbers were read). Every row also says
 
-- **holds**: every comparison the claim makes goes the claimed way, and where it is a difference
-  between cases it is significant (Student's t-test, p < 0.05; the paper's own marks use p < 0.001
-  where it says so, and so do we there);
-- **does not hold**: at least one comparison goes the other way significantly (p < 0.05), or a
-  claim about a single measured quantity fails its threshold;
-- **inconclusive**: otherwise (the right way, but not significantly everywhere).
-
-Each row carries the measured numbers and, where a claim does not hold, a pointer to why as far as
-the simulation shows it (the README's sections give the mechanisms).
+- **with Welch's t**: the verdict if Welch's t-test (unequal variances) replaced Student's, where
+  that differs; the paper used Student's, and so does the verdict;
+- **basis**: the sessions and windows behind the numbers. Every p-value treats the windows of one
+  session as independent samples; a verdict on one session per case says nothing about a second
+  experimenter or device.
 """
 
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
 
 import numpy as np
 import pandas as pd
 
-__all__ = ["Claim", "evaluate", "to_markdown"]
+from analysis.rules import (
+    HOLDS,
+    NOT_EVALUATED,
+    Comparison,
+    MissingData,
+    above,
+    all_of,
+    at_least,
+    at_most,
+    below,
+    lower,
+)
 
-P_SIG = 0.05
+__all__ = [
+    "CLAIMS",
+    "Claim",
+    "Outcome",
+    "Spec",
+    "case_comparisons",
+    "evaluate",
+    "make_claims",
+    "reversal_table",
+    "time_step_sensitivity",
+    "to_markdown",
+]
+
+Tables = Mapping[str, pd.DataFrame]
+
+#: The directions of each setup's Sec. 5 experiment.
+DIRECTIONS = {"A": ("+x", "-x"), "B": ("+x", "+y", "-x", "-y")}
+
+#: How a case is named in the table's text.
+DISPLAY = {"alpha_N": "α_N", "alpha_H": "α_H"}
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What a check found: the verdict, the measured numbers in words, the verdict under Welch's
+    t-test (None where no t-test is involved) and the sessions and windows behind it."""
+
+    verdict: str
+    measured: str
+    basis: str
+    welch: str | None = None
+
+
+@dataclass(frozen=True)
+class Spec:
+    """One claim: the paper's words, the rule, and the check that measures it."""
+
+    id: str
+    section: str
+    claim: str
+    rule: str
+    check: Callable[[Tables, Mapping, Spec], Outcome]
+    thresholds: Mapping[str, float] = field(default_factory=dict)
+    args: Mapping = field(default_factory=dict)
+    why: str = ""  # shown where the verdict is not "holds": the mechanism, as far as known
 
 
 @dataclass
 class Claim:
-    """One checked claim."""
+    """One row of the claims table."""
 
     id: str
     section: str
@@ -37,295 +91,469 @@ class Claim:
     rule: str
     measured: str
     verdict: str
+    welch: str
+    basis: str
     why: str = ""
 
 
-def _p(tt: pd.DataFrame, setup: str, direction: str, a: str, b: str) -> tuple[float, float, float]:
-    """(mean_a, mean_b, p) of the t-test between cases a and b, whatever their order in the table."""
-    sel = tt[(tt["setup"] == setup) & (tt["direction"] == direction)]
-    row = sel[(sel["case_a"] == a) & (sel["case_b"] == b)]
-    if len(row):
-        r = row.iloc[0]
-        return r["mean_a"], r["mean_b"], r["p_student"]
-    r = sel[(sel["case_a"] == b) & (sel["case_b"] == a)].iloc[0]
-    return r["mean_b"], r["mean_a"], r["p_student"]
+# -- measurements ---------------------------------------------------------------------------------
 
 
-def _lower(pairs: list[tuple[float, float, float]], p_hold: float = P_SIG) -> str:
-    """Verdict of 'a < b' over several (mean_a, mean_b, p) comparisons."""
-    if any(ma > mb and p < P_SIG for ma, mb, p in pairs):
-        return "does not hold"
-    if all(ma < mb and p < p_hold for ma, mb, p in pairs):
-        return "holds"
-    return "inconclusive"
+def _name(case: str) -> str:
+    return DISPLAY.get(case, case)
 
 
 def _fmt_p(p: float) -> str:
     return f"{p:.0e}" if p < 1e-3 else f"{p:.3f}"
 
 
-def _ttests_of(peaks: pd.DataFrame, value: str) -> pd.DataFrame:
+def case_comparisons(
+    ttests: pd.DataFrame, setup: str, directions: Sequence[str], pairs: Sequence[tuple[str, str]]
+) -> list[Comparison]:
+    """The claimed ``low < high`` comparisons, per direction and (low, high) pair, from a t-test
+    table (:func:`analysis.stats.compare`), whatever the order of the two cases in it.
+
+    Raises
+    ------
+    MissingData
+        If a case or direction is not in the table.
+    """
+    out = []
+    for d in directions:
+        sel = ttests[(ttests["setup"] == setup) & (ttests["direction"] == d)]
+        for low, high in pairs:
+            row = sel[(sel["case_a"] == low) & (sel["case_b"] == high)]
+            flipped = sel[(sel["case_a"] == high) & (sel["case_b"] == low)]
+            if len(row):
+                r = row.iloc[0]
+                m_low, m_high = r["mean_a"], r["mean_b"]
+            elif len(flipped):
+                r = flipped.iloc[0]
+                m_low, m_high = r["mean_b"], r["mean_a"]
+            else:
+                present = sorted(set(ttests["case_a"]) | set(ttests["case_b"]))
+                raise MissingData(
+                    f"no t-test of {low} against {high} in {setup} {d} (cases present: "
+                    f"{', '.join(present) or 'none'}); configure both cases"
+                )
+            p = {"student": float(r["p_student"]), "welch": float(r["p_welch"])}
+            out.append(Comparison(d, low, high, float(m_low), float(m_high), p))
+    return out
+
+
+def _sessions(table: pd.DataFrame, setup: str, cases: Sequence[str], unit: str) -> str:
+    """'N sessions (k a case), n <unit> a case and direction' of the rows behind a claim."""
+    rows = table[(table["setup"] == setup) & table["case"].isin(cases)]
+    if rows.empty:
+        return "no sessions"
+    sessions = rows.groupby("case")["seed"].nunique()
+    n = rows.groupby(["case", "direction"]).size()
+    per = f"{n.min()}" if n.min() == n.max() else f"{n.min()}–{n.max()}"
+    per_case = sessions.iloc[0] if sessions.nunique() == 1 else "unequal"
+    where = "a case" if rows["direction"].nunique() == 1 else "a case and direction"
+    total = int(sessions.sum())
+    noun = "session" if total == 1 else "sessions"
+    return f"{total} {noun} ({per_case} a case); {per} {unit} {where}"
+
+
+def _ttests(table: pd.DataFrame, value: str) -> pd.DataFrame:
     from analysis.stats import compare
 
-    return compare(peaks, value)
+    return compare(table, value)
 
 
-def _smallest(setup, tt, directions, case, others, label) -> Claim:
-    pairs, parts = [], []
-    for d in directions:
-        for o in others:
-            m, mo, p = _p(tt, setup, d, case, o)
-            pairs.append((m, mo, p))
-            if not (m < mo and p < P_SIG):
-                parts.append(f"{d}: {case} {m:.1f} vs {o} {mo:.1f} (p {_fmt_p(p)})")
-    verdict = _lower(pairs)
-    measured = "; ".join(parts) if parts else f"{case} lower than {', '.join(others)} everywhere"
-    return Claim(
-        "",
-        "",
-        label,
-        f"{case} below every other case in every direction, p < 0.05",
-        measured,
-        verdict,
-    )
+# -- checks ---------------------------------------------------------------------------------------
 
 
-def evaluate(tables: Mapping[str, pd.DataFrame], config: Mapping) -> list[Claim]:
-    """Check every claim from the workflow's tables.
+def check_cases_lower(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """``low < high`` for every (low, high) pair of ``args`` in every direction (rule
+    :func:`analysis.rules.lower`); ``args``: setup, pairs, value (a column of the per-window
+    table), source (``sec5`` or ``sec6``), digits and unit of the text, ``lead`` (``low`` or
+    ``high``: which case the text names first) and ``show`` (``failing`` or ``all``)."""
+    a = spec.args
+    setup, source, value = a["setup"], a.get("source", "sec5"), a.get("value", "peak_force_n")
+    if source == "sec5":
+        table = tables[f"{setup}_peaks"]
+        directions = DIRECTIONS[setup]
+        unit_rows = "windows"
+    else:
+        table = tables[f"{setup}_sec6_metrics"].assign(direction="both")
+        directions = ("both",)
+        unit_rows = "movements"
+    comparisons = case_comparisons(_ttests(table, value), setup, directions, a["pairs"])
+    p_hold = spec.thresholds.get("p_hold", 0.05)
+    p_against = spec.thresholds.get("p_against", 0.05)
+    verdict = lower(comparisons, p_hold, p_against)
+    welch = lower(comparisons, p_hold, p_against, test="welch")
+    digits, unit, scale = a.get("digits", 1), a.get("unit", ""), a.get("scale", 1.0)
+    parts = []
+    for c in comparisons:
+        if a.get("show", "failing") == "failing" and (
+            c.mean_low < c.mean_high and c.p["student"] < p_hold
+        ):
+            continue
+        first, second = ((c.low, c.mean_low), (c.high, c.mean_high))
+        if a.get("lead", "low") == "high":
+            first, second = second, first
+        where = "" if c.where == "both" else f"{c.where}: "
+        parts.append(
+            f"{where}{_name(first[0])} {scale * first[1]:.{digits}f} vs {_name(second[0])} "
+            f"{scale * second[1]:.{digits}f}{unit} (p {_fmt_p(c.p['student'])})"
+        )
+    measured = "; ".join(parts) if parts else a.get("all_ok", "as claimed everywhere")
+    cases = sorted({c for pair in a["pairs"] for c in pair})
+    return Outcome(verdict, measured, _sessions(table, setup, cases, unit_rows), welch)
 
-    ``tables`` holds, by name: ``A_ttests``, ``B_ttests``, ``A_peaks``, ``B_peaks`` (pooled peak
-    tables with the C runs' compensator sign, see ``reversal``), ``A_sec6_metrics``,
-    ``B_sec6_metrics``, ``identified`` (identified_vs_true), ``A_ramp``, ``B_ramp``,
-    ``identified_pairs`` (both setups' pairs) and ``reversal`` (per C window: whether f opposes
-    the movement at the force peak).
-    """
-    claims: list[Claim] = []
-    dirs = {"A": ["+x", "-x"], "B": ["+x", "+y", "-x", "-y"]}
 
-    # -- Sec. 2 ----------------------------------------------------------------------------------
-    from sims.experiment import setup_b_params
-
-    pb = setup_b_params(config)
-    ramp_a = tables["A_ramp"]
-    moved = ramp_a[ramp_a["encoder_displacement"].abs() > 0]
+def check_first_count(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """Setup A's ramp test: the actuator force at the first encoder count, ≥ ``min_force_n``."""
+    ramp = tables["A_ramp"]
+    moved = ramp[ramp["encoder_displacement"].abs() > 0]
     first = float(moved["actuator_force"].iloc[0]) if len(moved) else math.nan
-    claims.append(
-        Claim(
-            "S2.2-a",
-            "2.2",
-            "Setup A: the encoder shows no displacement while the actuator force is below about 6 N",
-            "first encoder count of the ramp test at ≥ 6 N",
-            f"first count at {first:.2f} N",
-            "holds" if first >= 6.0 else "does not hold",
-        )
-    )
-    ramp_b = tables["B_ramp"]
-    half = ramp_b[ramp_b["actuator_force"] < 0.5 * pb.friction_nm[0]]
-    counts = float(half["encoder_displacement"].abs().max() / pb.encoder_resolution_rad[0])
-    claims.append(
-        Claim(
-            "S2.2-b",
-            "2.2",
-            "Setup B (joint 0): significant presliding displacement under small torque",
-            "≥ 10 encoder counts before the torque reaches half the Coulomb level",
-            f"{counts:.0f} counts at half of F_c",
-            "holds" if counts >= 10 else "does not hold",
-        )
-    )
-    ident = tables["identified"]
-    ia = ident[ident["setup"] == "A"].iloc[0]
-    asym = (
-        2
-        * abs(ia["F_p_identified"] - ia["F_n_identified"])
-        / (ia["F_p_identified"] + ia["F_n_identified"])
-    )
-    claims.append(
-        Claim(
-            "S2.3-a",
-            "2.3",
-            "Setup A: the friction magnitudes differ between the directions (F_p ≠ F_n)",
-            "identified F_p and F_n differ by more than 5 % of their mean",
-            f"F_p {ia['F_p_identified']:.2f} N, F_n {ia['F_n_identified']:.2f} N ({100 * asym:.0f} %)",
-            "holds" if asym > 0.05 else "does not hold",
-        )
-    )
-    b = ident[ident["setup"] == "B"]
-    sym = (
-        2
-        * (b["F_p_identified"] - b["F_n_identified"]).abs()
-        / (b["F_p_identified"] + b["F_n_identified"])
-    ).max()
-    claims.append(
-        Claim(
-            "S2.3-b",
-            "2.3",
-            "Setup B: the friction is almost symmetric about v = 0",
-            "identified F_p and F_n within 5 % of their mean on every joint",
-            f"largest asymmetry {100 * sym:.2f} %",
-            "holds" if sym < 0.05 else "does not hold",
-        )
-    )
+    verdict = at_least(first, spec.thresholds["min_force_n"])
+    measured = f"first count at {first:.2f} N" if len(moved) else "no count in the ramp test"
+    return Outcome(verdict, measured, "1 ramp test")
+
+
+def check_presliding_counts(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """Setup B joint 0's ramp test: encoder counts before the torque reaches ``torque_fraction``
+    of the Coulomb level, ≥ ``min_counts``."""
+    plant = config["setup_b"]["plant"]
+    friction_nm = plant["friction_nm"][0]
+    count_rad = 2 * math.pi / (plant["encoder_counts_per_rev"] * plant["reduction"][0])
+    ramp = tables["B_ramp"]
+    below = ramp[ramp["actuator_force"] < spec.thresholds["torque_fraction"] * friction_nm]
+    counts = float(below["encoder_displacement"].abs().max() / count_rad) if len(below) else 0.0
+    verdict = at_least(counts, spec.thresholds["min_counts"])
+    return Outcome(verdict, f"{counts:.0f} counts at half of F_c", "1 ramp test (joint 0)")
+
+
+def _identified(tables: Tables, setup: str) -> pd.DataFrame:
+    rows = tables["identified"]
+    rows = rows[rows["setup"] == setup]
+    if rows.empty:
+        raise MissingData(f"no identified friction of Setup {setup}")
+    return rows
+
+
+def _asymmetry(rows: pd.DataFrame) -> pd.Series:
+    fp, fn = rows["F_p_identified"], rows["F_n_identified"]
+    return 2 * (fp - fn).abs() / (fp + fn)
+
+
+def _pairs_basis(tables: Tables, setup: str) -> str:
     pairs = tables["identified_pairs"]
-    pa_pairs = pairs[(pairs["setup"] == "A")]
+    return f"1 identification; {int((pairs['setup'] == setup).sum())} (v, f) pairs"
+
+
+def check_asymmetric(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """Setup A: identified F_p and F_n differ by more than ``min_asymmetry`` of their mean."""
+    row = _identified(tables, "A").iloc[0]
+    asym = float(_asymmetry(_identified(tables, "A")).iloc[0])
+    verdict = above(asym, spec.thresholds["min_asymmetry"])
+    measured = (
+        f"F_p {row['F_p_identified']:.2f} N, F_n {row['F_n_identified']:.2f} N ({100 * asym:.0f} %)"
+    )
+    return Outcome(verdict, measured, _pairs_basis(tables, "A"))
+
+
+def check_symmetric(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """Setup B: identified F_p and F_n within ``max_asymmetry`` of their mean on every joint."""
+    sym = float(_asymmetry(_identified(tables, "B")).max())
+    verdict = below(sym, spec.thresholds["max_asymmetry"])
+    return Outcome(verdict, f"largest asymmetry {100 * sym:.2f} %", _pairs_basis(tables, "B"))
+
+
+def check_straight(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """Setup A: each branch's (v, f) pairs within ``max_deviation`` of their range from a line."""
+    pairs = tables["identified_pairs"]
+    pairs = pairs[pairs["setup"] == "A"]
     dev = []
     for sign in (1, -1):
-        branch = pa_pairs[pa_pairs["direction"] == sign]
+        branch = pairs[pairs["direction"] == sign]
+        if len(branch) < 3:
+            raise MissingData(f"Setup A's branch {sign:+d} has {len(branch)} pairs; 3 needed")
         fit = np.polyfit(branch["velocity"], branch["force"], 1)
-        dev.append(
-            np.abs(np.polyval(fit, branch["velocity"]) - branch["force"]).max()
-            / np.ptp(branch["force"])
-        )
-    claims.append(
-        Claim(
-            "S2.3-c",
-            "2.3",
-            "Setup A: the rate-dependent friction is almost straight",
-            "each branch's pairs within 10 % of their range from a straight line",
-            f"largest deviation {100 * max(dev):.1f} % of the range",
-            "holds" if max(dev) < 0.10 else "does not hold",
-        )
-    )
+        residual = np.abs(np.polyval(fit, branch["velocity"]) - branch["force"]).max()
+        dev.append(residual / np.ptp(branch["force"]))
+    worst = float(max(dev))
+    verdict = below(worst, spec.thresholds["max_deviation"])
+    measured = f"largest deviation {100 * worst:.1f} % of the range"
+    return Outcome(verdict, measured, _pairs_basis(tables, "A"))
 
-    # -- Sec. 4.1 --------------------------------------------------------------------------------
+
+def check_time_step(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """Sec. 4.1: :func:`time_step_sensitivity` below ``max_difference`` of F_p + F_n."""
     worst = time_step_sensitivity()
-    claims.append(
-        Claim(
-            "S4.1",
-            "4.1",
-            "algFC's output is not very sensitive to the time step T",
-            "the same p(t) at T = 1 and 0.5 ms gives f within 5 % of F_p + F_n of T = 0.25 ms",
-            f"largest difference {100 * worst:.1f} % of F_p + F_n",
-            "holds" if worst < 0.05 else "does not hold",
-        )
+    verdict = below(worst, spec.thresholds["max_difference"])
+    measured = f"largest difference {100 * worst:.1f} % of F_p + F_n"
+    return Outcome(verdict, measured, "one synthetic p(t) of 6 s, no session")
+
+
+def check_reversal(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """Share of C's windows whose compensator output opposes the movement at the force peak,
+    ≥ ``min_share`` in every direction (:func:`reversal_table`)."""
+    setup = spec.args["setup"]
+    rev = tables["reversal"]
+    rev = rev[rev["setup"] == setup]
+    if rev.empty:
+        raise MissingData(f"no C session of Setup {setup} (configure case C)")
+    share = rev.groupby("direction", sort=True)["opposes"].mean()
+    verdict = all_of([at_least(float(v), spec.thresholds["min_share"]) for v in share])
+    measured = ", ".join(f"{d}: {100 * v:.0f} %" for d, v in share.items())
+    n = rev.groupby("direction").size()
+    per = f"{n.min()}" if n.min() == n.max() else f"{n.min()}–{n.max()}"
+    return Outcome(verdict, measured, f"1 session (C); {per} windows a direction")
+
+
+def _rest_share(tables: Tables, setup: str, case: str, column: str) -> float:
+    m = tables[f"{setup}_sec6_metrics"]
+    rows = m[m["case"] == case]
+    if rows.empty:
+        raise MissingData(f"no Sec. 6 session of {case} on Setup {setup} (configure it)")
+    return float(rows[column].notna().mean())
+
+
+def check_comes_to_rest(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """algFC2's share of holds in which the end-effector comes to rest, ≥ ``min_share``."""
+    setup = spec.args["setup"]
+    ee = _rest_share(tables, setup, "algFC2", "time_to_rest_ee_s")
+    enc = _rest_share(tables, setup, "algFC2", "time_to_rest_s")
+    verdict = at_least(ee, spec.thresholds["min_share"])
+    measured = f"algFC2 {100 * ee:.0f} % of holds (encoder: {100 * enc:.0f} %)"
+    m = tables[f"{setup}_sec6_metrics"].assign(direction="both")
+    return Outcome(verdict, measured, _sessions(m, setup, ["algFC2"], "movements"))
+
+
+def check_keeps_fluctuating(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
+    """α_N at rest in ≤ ``max_share`` of holds, and its hold travel above algFC2's (rule
+    :func:`analysis.rules.lower`); both parts must hold (:func:`analysis.rules.all_of`)."""
+    setup = spec.args["setup"]
+    rest_n = _rest_share(tables, setup, "alpha_N", "time_to_rest_ee_s")
+    m = tables[f"{setup}_sec6_metrics"].assign(direction="both")
+    travel = case_comparisons(
+        _ttests(m, "hold_travel_m"), setup, ("both",), [("algFC2", "alpha_N")]
+    )
+    p_hold = spec.thresholds["p_hold"]
+    rest = at_most(rest_n, spec.thresholds["max_share"])
+    verdict = all_of([rest, lower(travel, p_hold)])
+    welch = all_of([rest, lower(travel, p_hold, test="welch")])
+    c = travel[0]
+    measured = (
+        f"α_N at rest {100 * rest_n:.0f} %; travel α_N {1e3 * c.mean_high:.2f} vs algFC2 "
+        f"{1e3 * c.mean_low:.2f} mm (p {_fmt_p(c.p['student'])})"
+    )
+    return Outcome(
+        verdict, measured, _sessions(m, setup, ["alpha_N", "algFC2"], "movements"), welch
     )
 
-    # -- Sec. 5 ----------------------------------------------------------------------------------
-    for setup, sec in (("A", "5.1"), ("B", "5.2")):
-        tt = tables[f"{setup}_ttests"]
-        c = _smallest(setup, tt, dirs[setup], "PD", ["NC", "C", "CD", "P"], "")
-        c.id, c.section = f"S{sec}-a", sec
-        c.claim = f"Setup {setup}: the mean peak external force is smallest with PD"
-        if c.verdict != "holds":
-            c.why = "CD matches or beats PD where marked (README, Results: CD's static residual and dither offset)"
-        claims.append(c)
-        pairs_d, parts = [], []
-        for d in dirs[setup]:
-            for hi, lo in (("P", "PD"), ("C", "CD")):
-                m_lo, m_hi, p = _p(tt, setup, d, lo, hi)
-                pairs_d.append((m_lo, m_hi, p))
-                if not (m_lo < m_hi and p < 0.001):
-                    parts.append(f"{d}: {lo} {m_lo:.1f} vs {hi} {m_hi:.1f} (p {_fmt_p(p)})")
-        verdict = _lower(pairs_d, p_hold=0.001)
-        claims.append(
-            Claim(
-                f"S{sec}-b",
-                sec,
-                f"Setup {setup}: dither lowers the force (P → PD and C → CD)",
-                "PD below P and CD below C in every direction at p < 0.001 (the paper's ***)",
-                "; ".join(parts) if parts else "all at p < 0.001",
-                verdict,
-                ""
-                if verdict == "holds"
-                else "see the marked comparisons; CD is bistable on Setup A (README)",
-            )
-        )
-        peaks = tables[f"{setup}_peaks"]
-        vt = _ttests_of(peaks, "peak_velocity_m_per_s")
-        pairs_v, parts = [], []  # (other, C): C must be the larger
-        for d in dirs[setup]:
-            for o in ("CD", "P", "PD"):
-                mo, mc, p = _p(vt, setup, d, o, "C")
-                pairs_v.append((mo, mc, p))
-                if not (mo < mc and p < P_SIG):
-                    parts.append(f"{d}: C {mc:.2f} vs {o} {mo:.2f} m/s (p {_fmt_p(p)})")
-        verdict = _lower(pairs_v)
-        claims.append(
-            Claim(
-                f"S{sec}-c",
-                sec,
-                f"Setup {setup}: the velocity peaks of C exceed those of CD, P and PD",
-                "C's mean peak velocity above each other case's in every direction, p < 0.05",
-                "; ".join(parts) if parts else "C highest everywhere",
-                verdict,
-                "" if verdict == "holds" else "another case runs as fast or faster where marked",
-            )
-        )
-        rev = tables["reversal"]
-        rev = rev[rev["setup"] == setup]
-        frac = rev.groupby("direction")["opposes"].mean()
-        ok = bool(len(frac)) and (frac >= 0.8).all()
-        claims.append(
-            Claim(
-                f"S{sec}-d",
-                sec,
-                f"Setup {setup}: with C, force peaks appear at velocity reversals, where the actuator "
-                "pushes against the experimenter",
-                "in ≥ 80 % of C's windows, the compensator's f opposes the movement at the force peak",
-                ", ".join(f"{d}: {100 * v:.0f} %" for d, v in frac.items()),
-                "holds" if ok else "does not hold",
-                ""
-                if ok
-                else "at the peak the compensator already pushes with the experimenter in the unmarked share",
-            )
-        )
 
-    # -- Sec. 6.2 --------------------------------------------------------------------------------
-    for setup in ("A", "B"):
-        m = tables[f"{setup}_sec6_metrics"].assign(direction="both")
-        tt = _ttests_of(m, "peak_force_n")
-        pairs6 = [_p(tt, setup, "both", "algFC2", o) for o in ("alpha_H", "alpha_N")]
-        claims.append(
-            Claim(
-                f"S6.2-a{setup}",
-                "6.2",
-                f"Setup {setup}: the force peaks with algFC2 are smaller than with α ≡ α_H and α ≡ α_N",
-                "algFC2's mean peak below both, p < 0.05",
-                "; ".join(
-                    f"algFC2 {ma:.1f} vs {o} {mb:.1f} N (p {_fmt_p(p)})"
-                    for (ma, mb, p), o in zip(pairs6, ("α_H", "α_N"), strict=True)
-                ),
-                _lower(pairs6),
-                ""
-                if _lower(pairs6) == "holds"
-                else "algFC2 is α_N once slow, so their peaks differ little (README, Sec. 6.2)",
-            )
-        )
-        rest = m.groupby("case")["time_to_rest_ee_s"].apply(lambda s: s.notna().mean())
-        rest_enc = m.groupby("case")["time_to_rest_s"].apply(lambda s: s.notna().mean())
-        ok = rest.get("algFC2", 0.0) >= 0.8
-        claims.append(
-            Claim(
-                f"S6.2-b{setup}",
-                "6.2",
-                f"Setup {setup}: with algFC2 the joint eventually comes to rest after the user stops",
-                "the end-effector at rest (within the band for the hold's last ≥ 0.5 s) in ≥ 80 % of holds",
-                f"algFC2 {100 * rest.get('algFC2', 0):.0f} % of holds (encoder: {100 * rest_enc.get('algFC2', 0):.0f} %)",
-                "holds" if ok else "does not hold",
-                ""
-                if ok
-                else "the dither, on in the static state, keeps the lightly held device moving (README, Sec. 6.2)",
-            )
-        )
-        travel = _ttests_of(m, "hold_travel_m")
-        mt_n, mt_2, p = _p(travel, setup, "both", "alpha_N", "algFC2")
-        rest_n = rest.get("alpha_N", 1.0)
-        if rest_n <= 0.2 and mt_n > mt_2 and p < P_SIG:
-            verdict6 = "holds"
-        elif rest_n > 0.2 or (mt_n < mt_2 and p < P_SIG):
-            verdict6 = "does not hold"
+# -- the claims -----------------------------------------------------------------------------------
+
+_WHY_PD = (
+    "CD matches or beats PD where marked (README, Results: CD's static residual and dither offset)"
+)
+_WHY_VEL = "another case runs as fast or faster where marked"
+_WHY_REV = "at the peak the compensator already pushes with the experimenter in the unmarked share"
+
+
+def _sec5(setup: str, sec: str) -> list[Spec]:
+    return [
+        Spec(
+            f"S{sec}-a",
+            sec,
+            f"Setup {setup}: the mean peak external force is smallest with PD",
+            "PD below every other case in every direction, p < 0.05",
+            check_cases_lower,
+            {"p_hold": 0.05, "p_against": 0.05},
+            {
+                "setup": setup,
+                "pairs": [("PD", o) for o in ("NC", "C", "CD", "P")],
+                "all_ok": "PD lower than NC, C, CD, P everywhere",
+            },
+            _WHY_PD,
+        ),
+        Spec(
+            f"S{sec}-b",
+            sec,
+            f"Setup {setup}: dither lowers the force (P → PD and C → CD)",
+            "PD below P and CD below C in every direction at p < 0.001 (the paper's ***)",
+            check_cases_lower,
+            {"p_hold": 0.001, "p_against": 0.05},
+            {"setup": setup, "pairs": [("PD", "P"), ("CD", "C")], "all_ok": "all at p < 0.001"},
+            "see the marked comparisons"
+            + ("; CD is bistable on Setup A (README)" if setup == "A" else ""),
+        ),
+        Spec(
+            f"S{sec}-c",
+            sec,
+            f"Setup {setup}: the velocity peaks of C exceed those of CD, P and PD",
+            "C's mean peak velocity above each other case's in every direction, p < 0.05",
+            check_cases_lower,
+            {"p_hold": 0.05, "p_against": 0.05},
+            {
+                "setup": setup,
+                "value": "peak_velocity_m_per_s",
+                "pairs": [(o, "C") for o in ("CD", "P", "PD")],
+                "digits": 2,
+                "unit": " m/s",
+                "lead": "high",
+                "all_ok": "C highest everywhere",
+            },
+            _WHY_VEL,
+        ),
+        Spec(
+            f"S{sec}-d",
+            sec,
+            f"Setup {setup}: with C, force peaks appear at velocity reversals, where the actuator "
+            "pushes against the experimenter",
+            "in ≥ 80 % of C's windows, the compensator's f opposes the movement at the force peak",
+            check_reversal,
+            {"min_share": 0.8},
+            {"setup": setup},
+            _WHY_REV,
+        ),
+    ]
+
+
+def _sec6(setup: str) -> list[Spec]:
+    return [
+        Spec(
+            f"S6.2-a{setup}",
+            "6.2",
+            f"Setup {setup}: the force peaks with algFC2 are smaller than with α ≡ α_H and α ≡ α_N",
+            "algFC2's mean peak below both, p < 0.05",
+            check_cases_lower,
+            {"p_hold": 0.05, "p_against": 0.05},
+            {
+                "setup": setup,
+                "source": "sec6",
+                "pairs": [("algFC2", "alpha_H"), ("algFC2", "alpha_N")],
+                "unit": " N",
+                "show": "all",
+                "all_ok": "",
+            },
+            "algFC2 is α_N once slow, so their peaks differ little (README, Sec. 6.2)",
+        ),
+        Spec(
+            f"S6.2-b{setup}",
+            "6.2",
+            f"Setup {setup}: with algFC2 the joint eventually comes to rest after the user stops",
+            "the end-effector at rest (within the band for the hold's last ≥ 0.5 s) in ≥ 80 % of "
+            "holds",
+            check_comes_to_rest,
+            {"min_share": 0.8},
+            {"setup": setup},
+            "the dither, on in the static state, keeps the lightly held device moving (README, "
+            "Sec. 6.2)",
+        ),
+        Spec(
+            f"S6.2-c{setup}",
+            "6.2",
+            f"Setup {setup}: with α ≡ α_N the fluctuation continues, unlike with algFC2",
+            "α_N at rest in ≤ 20 % of holds, and its hold travel above algFC2's, p < 0.05",
+            check_keeps_fluctuating,
+            {"max_share": 0.2, "p_hold": 0.05},
+            {"setup": setup},
+            "once slow, algFC2 is α_N (w → 0 within 100 ms): their holds are alike (README, "
+            "Sec. 6.2)",
+        ),
+    ]
+
+
+#: Every checked claim, in the table's order.
+CLAIMS: tuple[Spec, ...] = (
+    Spec(
+        "S2.2-a",
+        "2.2",
+        "Setup A: the encoder shows no displacement while the actuator force is below about 6 N",
+        "first encoder count of the ramp test at ≥ 6 N",
+        check_first_count,
+        {"min_force_n": 6.0},
+    ),
+    Spec(
+        "S2.2-b",
+        "2.2",
+        "Setup B (joint 0): significant presliding displacement under small torque",
+        "≥ 10 encoder counts before the torque reaches half the Coulomb level",
+        check_presliding_counts,
+        {"min_counts": 10, "torque_fraction": 0.5},
+    ),
+    Spec(
+        "S2.3-a",
+        "2.3",
+        "Setup A: the friction magnitudes differ between the directions (F_p ≠ F_n)",
+        "identified F_p and F_n differ by more than 5 % of their mean",
+        check_asymmetric,
+        {"min_asymmetry": 0.05},
+    ),
+    Spec(
+        "S2.3-b",
+        "2.3",
+        "Setup B: the friction is almost symmetric about v = 0",
+        "identified F_p and F_n within 5 % of their mean on every joint",
+        check_symmetric,
+        {"max_asymmetry": 0.05},
+    ),
+    Spec(
+        "S2.3-c",
+        "2.3",
+        "Setup A: the rate-dependent friction is almost straight",
+        "each branch's pairs within 10 % of their range from a straight line",
+        check_straight,
+        {"max_deviation": 0.10},
+    ),
+    Spec(
+        "S4.1",
+        "4.1",
+        "algFC's output is not very sensitive to the time step T",
+        "the same p(t) at T = 1 and 0.5 ms gives f within 5 % of F_p + F_n of T = 0.25 ms",
+        check_time_step,
+        {"max_difference": 0.05},
+    ),
+    *_sec5("A", "5.1"),
+    *_sec5("B", "5.2"),
+    *_sec6("A"),
+    *_sec6("B"),
+)
+
+
+def evaluate(tables: Tables, config: Mapping, specs: Sequence[Spec] = CLAIMS) -> list[Claim]:
+    """Check every claim of ``specs`` from the workflow's tables.
+
+    ``tables`` holds, by name: ``A_peaks``, ``B_peaks`` (pooled Sec. 5 peak tables),
+    ``A_sec6_metrics``, ``B_sec6_metrics``, ``identified`` (identified_vs_true), ``A_ramp``,
+    ``B_ramp``, ``identified_pairs`` (both setups' pairs) and ``reversal``
+    (:func:`reversal_table`). A claim whose data are missing comes out ``not evaluated`` with
+    the reason in its ``why``.
+    """
+    claims = []
+    for spec in specs:
+        try:
+            out = spec.check(tables, config, spec)
+        except MissingData as exc:
+            out, why = Outcome(NOT_EVALUATED, "", ""), f"not evaluated: {exc.args[0]}"
+        except KeyError as exc:  # a table or column that the configured workflow did not make
+            out, why = Outcome(NOT_EVALUATED, "", ""), f"not evaluated: no {exc.args[0]!r} data"
         else:
-            verdict6 = "inconclusive"
+            why = "" if out.verdict == HOLDS else spec.why
+        if out.welch is None:
+            welch = "no t-test"
+        elif out.welch == out.verdict:
+            welch = "same"
+        else:
+            welch = f"**{out.welch}**"
         claims.append(
             Claim(
-                f"S6.2-c{setup}",
-                "6.2",
-                f"Setup {setup}: with α ≡ α_N the fluctuation continues, unlike with algFC2",
-                "α_N at rest in ≤ 20 % of holds, and its hold travel above algFC2's, p < 0.05",
-                f"α_N at rest {100 * rest.get('alpha_N', 0):.0f} %; travel α_N {1e3 * mt_n:.2f} vs algFC2 {1e3 * mt_2:.2f} mm (p {_fmt_p(p)})",
-                verdict6,
-                ""
-                if verdict6 == "holds"
-                else "once slow, algFC2 is α_N (w → 0 within 100 ms): their holds are alike (README, Sec. 6.2)",
+                spec.id,
+                spec.section,
+                spec.claim,
+                spec.rule,
+                out.measured,
+                out.verdict,
+                welch,
+                out.basis,
+                why,
             )
         )
     return claims
@@ -349,64 +577,71 @@ def time_step_sensitivity() -> float:
     return max(np.abs(out[s] - out[0.25e-3]).max() for s in (1e-3, 0.5e-3)) / (fp + fn)
 
 
-def reversal_table(peaks: pd.DataFrame, logs: Mapping[str, str], window_s: float) -> pd.DataFrame:
-    """Per window of the C runs: does the compensator's f oppose the movement at the force peak?"""
-    from analysis.peaks import _vector
+def reversal_frame(setup: str, frames: Mapping[str, pd.DataFrame], window_s: float) -> pd.DataFrame:
+    """Per complete window of one C session: does the compensator's f oppose the movement at the
+    force peak? On several joints, the joint whose motor moves most over the window is judged:
+    f opposes where f_j · Δq_j < 0. Windows and directions are the peaks' (analysis.frames)."""
+    from analysis.frames import tick_arrays, vector, windows
+
+    a = tick_arrays(frames)
+    f_joint = vector(frames["/compensator"], "f")
+    motor = vector(frames["/truth"], "motor_position")
+    rows = []
+    for w in windows(a["t"], a["beat"], a["planned"], window_s):
+        i = w.idx[np.argmax(a["force"][w.idx] @ w.u)]
+        moving = motor[w.idx[-1]] - motor[w.idx[0]]
+        j = int(np.argmax(np.abs(moving)))
+        rows.append(
+            {
+                "setup": setup,
+                "window": w.k,
+                "direction": w.label,
+                "opposes": bool(f_joint[i, j] * moving[j] < 0),
+            }
+        )
+    return pd.DataFrame(rows, columns=["setup", "window", "direction", "opposes"])
+
+
+def reversal_table(logs: Mapping[str, str], window_s: float) -> pd.DataFrame:
+    """:func:`reversal_frame` of each setup's C log (``logs``: setup → MCAP path), stacked."""
     from sims.log import read_log
 
-    rows = []
+    parts = []
     for setup, path in logs.items():
         _, frames = read_log(path, ["/hand", "/force_sensor", "/compensator", "/truth"])
-        t = frames["/hand"].index.to_numpy()
-        force = _vector(frames["/force_sensor"], "force")
-        planned = _vector(frames["/hand"], "planned_position")
-        f_joint = _vector(frames["/compensator"], "f")
-        beat = frames["/hand"]["beat_index"].to_numpy()
-        # On Setup B the joints' compensation is mapped to its effect along the motion through
-        # the sign of each joint's velocity: f opposes the movement where f_j · q̇_j < 0 on the
-        # joint that moves most.
-        motor = _vector(frames["/truth"], "motor_position")
-        for k in range(int(beat.max()) + 1):
-            idx = np.flatnonzero(
-                (t >= t[np.argmax(beat == k)]) & (t < t[np.argmax(beat == k)] + window_s - 1e-9)
-            )
-            if len(idx) < 2:
-                continue
-            delta = planned[idx[-1]] - planned[idx[0]]
-            if np.linalg.norm(delta) == 0:
-                continue
-            u = delta / np.linalg.norm(delta)
-            i = idx[np.argmax(force[idx] @ u)]
-            moving = motor[idx[-1]] - motor[idx[0]]
-            j = int(np.argmax(np.abs(moving)))
-            rows.append(
-                {
-                    "setup": setup,
-                    "window": k,
-                    "direction": f"{'+' if u[np.argmax(np.abs(u))] > 0 else '-'}{'xyz'[np.argmax(np.abs(u))]}",
-                    "opposes": bool(f_joint[i, j] * moving[j] < 0),
-                }
-            )
-    return pd.DataFrame(rows)
+        parts.append(reversal_frame(setup, frames, window_s))
+    return pd.concat(parts, ignore_index=True)
 
 
-def to_markdown(claims: list[Claim]) -> str:
+_RULE_TEXT = (
+    "Verdicts: **holds**: every comparison goes the claimed way and, where it is a difference "
+    "between cases, significantly (Student's t-test p < 0.05; p < 0.001 where the paper marks "
+    "***); **does not hold**: a comparison goes the other way significantly, or a measured "
+    "quantity fails its threshold; **inconclusive**: otherwise; **not evaluated**: the claim's "
+    "data are not configured. *With Welch's t*: the verdict if Welch's t-test replaced "
+    "Student's, where it differs. *Basis*: the sessions and windows behind the row. Every p-value "
+    "treats the windows of one session as independent samples, as the paper's t-tests do; they "
+    "are not independent experimenters, so a verdict here is about this one simulated "
+    "experimenter on this one device: another session seed changes some of them."
+)
+
+
+def to_markdown(claims: Sequence[Claim]) -> str:
     """The claims as a Markdown table, with the verdict rule."""
     lines = [
         "# The paper's claims, checked",
         "",
         "Generated by `uv run snakemake --cores all claims` (analysis/claims.py); do not edit.",
         "",
-        "Verdicts: **holds**: every comparison goes the claimed way and, where it is a difference "
-        "between cases, significantly (Student's t-test p < 0.05; p < 0.001 where the paper marks "
-        "***); **does not hold**: a comparison goes the other way significantly, or a measured "
-        "quantity fails its threshold; **inconclusive**: otherwise.",
+        _RULE_TEXT,
         "",
-        "| id | section | claim | rule | measured | verdict | why (as far as the simulation shows) |",
-        "|---|---|---|---|---|---|---|",
+        "| id | section | claim | rule | measured | verdict | with Welch's t | basis "
+        "| why (as far as the simulation shows) |",
+        "|---|---|---|---|---|---|---|---|---|",
     ]
     for c in claims:
-        cells = [c.id, c.section, c.claim, c.rule, c.measured, f"**{c.verdict}**", c.why]
+        cells = [c.id, c.section, c.claim, c.rule, c.measured, f"**{c.verdict}**", c.welch]
+        cells += [c.basis, c.why]
         lines.append("| " + " | ".join(x.replace("|", "/") for x in cells) + " |")
     return "\n".join(lines) + "\n"
 
@@ -414,20 +649,19 @@ def to_markdown(claims: list[Claim]) -> str:
 def make_claims(
     inputs: Mapping[str, str], config: Mapping, window_s: float, csv_out: str, md_out: str
 ) -> None:
-    """Read the workflow's tables (and the C runs' logs), check every claim, write CSV and Markdown.
-
-    Numbers in the CSV are rounded to 3 significant digits, so that the committed table compares
-    equal across machines whose floating point differs in the last digits.
-    """
-    tables = {
-        k: pd.read_csv(v)
-        for k, v in inputs.items()
-        if k.endswith(".csv") is False and not k.startswith("log_")
-    }
+    """Read the workflow's tables (and the C runs' logs), check every claim, write CSV and
+    Markdown. ``inputs`` maps the names of :func:`evaluate`'s tables to CSV paths, plus
+    ``A_pairs``, ``B_pairs`` and ``log_A``, ``log_B`` (the C sessions' MCAP logs)."""
+    names = ("A_peaks", "B_peaks", "A_sec6_metrics", "B_sec6_metrics", "identified")
+    tables = {k: pd.read_csv(inputs[k]) for k in (*names, "A_ramp", "B_ramp")}
     pairs = [pd.read_csv(inputs[f"{s}_pairs"]).assign(setup=s) for s in ("A", "B")]
     tables["identified_pairs"] = pd.concat(pairs, ignore_index=True)
-    logs = {s: inputs[f"log_{s}"] for s in ("A", "B")}
-    tables["reversal"] = reversal_table(tables["A_peaks"], logs, window_s)
+    logs = {s: inputs[f"log_{s}"] for s in ("A", "B") if inputs.get(f"log_{s}")}
+    tables["reversal"] = (
+        reversal_table(logs, window_s)
+        if logs
+        else pd.DataFrame(columns=["setup", "window", "direction", "opposes"])
+    )
     claims = evaluate(tables, config)
     rows = pd.DataFrame([c.__dict__ for c in claims])
     rows.to_csv(csv_out, index=False)

@@ -3,7 +3,9 @@
 Definitions:
 
 - **movement k** starts at beat k (the first tick whose ``beat_index`` is k); its direction u_k is
-  that of the planned displacement, as in :mod:`analysis.peaks`.
+  that of the planned displacement over the movement's window. (Unlike the Sec. 5 peaks it is not
+  snapped to a base-frame axis: Sec. 6.2's two points are free in the config; the experimenter's
+  ~1 mm endpoint scatter tilts u_k by about 1 % on a 0.10 m movement.)
 - **peak external force**: the largest f_e · u_k within ``window_s`` after the beat (N).
 - **hold**: from ``window_s`` after the beat to the next beat (to the end of the log for the last
   movement). The experimenter has stopped and holds the grip lightly.
@@ -28,7 +30,7 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from analysis.peaks import _arrays, _label, _vector
+from analysis.frames import beat_starts, direction_label, tick_arrays, vector
 
 __all__ = ["COLUMNS", "extract", "extract_file", "time_to_rest"]
 
@@ -63,12 +65,13 @@ def extract(
     rest_band_m: float,
 ) -> pd.DataFrame:
     """The Sec. 6.2 metrics of one run (see the module's definitions)."""
-    a = _arrays(frames)
+    a = tick_arrays(frames)
     t, beat, planned, force = a["t"], a["beat"], a["planned"], a["force"]
     velocity, position = a["velocity"], a["position"]
-    encoder = _vector(frames["/encoder"], "position")
-    n = int(beat.max()) + 1
-    first = [np.flatnonzero(beat == k)[0] for k in range(n)]
+    encoder = vector(frames["/encoder"], "position")
+    starts = beat_starts(beat)
+    n = max(starts) + 1 if starts else 0
+    first = [starts[k] for k in range(n)]
     rows = []
     for k in range(n):
         i0 = first[k]
@@ -90,7 +93,7 @@ def extract(
                 "case": config["case"],
                 "seed": config["seed"],
                 "movement": k,
-                "direction": _label(u),
+                "direction": direction_label(u),
                 "start_s": t0,
                 "peak_force_n": float((force[move] @ u).max()),
                 "hold_travel_m": float(along.max() - along.min()),

@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import os
 
-import numpy as np
 import pandas as pd
 
-from analysis.peaks import _vector
+from analysis.frames import beat_starts, vector
 
 __all__ = ["cycle"]
 
@@ -24,34 +23,34 @@ def cycle(
     """
     from sims.log import read_log
 
-    # Only the cycle's chunks are read: the beats are where the plan put them (1/f apart after
-    # the lead-in), so a margin of 10 ms either side is enough.
-    config, _ = read_log(path, [], 0.0, 1e-9)
-    cfg = config["config"]
-    interval = (
-        cfg["sec6"]["movement_period_s"]
-        if config.get("experiment") == "sec6"
-        else 1.0 / cfg["hand"]["metronome_hz"]
-    )
-    beat0 = cfg["hand"]["lead_in_s"] + first_window * interval
-    beat1 = cfg["hand"]["lead_in_s"] + (first_window + n_windows - 1) * interval
+    # The beats come from the log's /hand topic; then only the cycle's chunks of the other topics
+    # are read.
+    _, hand_only = read_log(path, ["/hand"])
+    if "/hand" not in hand_only:
+        raise ValueError(f"{path}: the log has no /hand messages")
+    starts_all = beat_starts(hand_only["/hand"]["beat_index"].to_numpy())
+    wanted = range(first_window, first_window + n_windows)
+    missing = [k for k in wanted if k not in starts_all]
+    if missing:
+        raise ValueError(
+            f"{path}: windows {first_window}…{first_window + n_windows - 1} asked for, but the "
+            f"session has beats 0…{max(starts_all, default=-1)} only"
+        )
+    t_hand = hand_only["/hand"].index.to_numpy()
+    starts = [float(t_hand[starts_all[k]]) for k in wanted]
+    t0, t1 = starts[0], starts[-1] + window_s
     topics = ["/hand", "/force_sensor", "/truth", "/compensator"]
-    config, frames = read_log(path, topics, beat0 - 0.01, beat1 + window_s + 0.01)
+    config, frames = read_log(path, topics, t0 - 0.01, t1 + 0.01)
     hand = frames["/hand"]
     t = hand.index.to_numpy()
-    beat = hand["beat_index"].to_numpy()
-    starts = [
-        t[np.flatnonzero(beat == k)[0]] for k in range(first_window, first_window + n_windows)
-    ]
-    t0, t1 = starts[0], starts[-1] + window_s
     sel = (t >= t0) & (t < t1)
     out = {"time_s": t[sel] - t0}
     series = {
-        "x_m": _vector(frames["/truth"], "end_effector_position"),
-        "v_m_per_s": _vector(frames["/truth"], "end_effector_velocity"),
-        "planned_m": _vector(hand, "planned_position"),
-        "f_e_n": _vector(frames["/force_sensor"], "force"),
-        "f_n": _vector(frames["/compensator"], "f"),
+        "x_m": vector(frames["/truth"], "end_effector_position"),
+        "v_m_per_s": vector(frames["/truth"], "end_effector_velocity"),
+        "planned_m": vector(hand, "planned_position"),
+        "f_e_n": vector(frames["/force_sensor"], "force"),
+        "f_n": vector(frames["/compensator"], "f"),
     }
     for name, values in series.items():
         if values.shape[1] == 1:

@@ -1,8 +1,6 @@
 rule claims:
     """The paper's claims checked against the simulation (analysis.claims): results/claims.{csv,md}."""
     input:
-        A_ttests="results/tables/A_ttests.csv",
-        B_ttests="results/tables/B_ttests.csv",
         A_peaks="results/tables/A_peaks.csv",
         B_peaks="results/tables/B_peaks.csv",
         A_sec6_metrics="results/tables/A_sec6_metrics.csv",
