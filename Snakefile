@@ -1,6 +1,7 @@
 # Reproduction of "Some Improvements in Elastoplastic Friction Compensator" in simulation.
 #
-# Path scheme of results/ (every output has its log beside it, same name, suffix .log):
+# Path scheme of results/ (every output has its log beside it, same name, suffix .log; the root is
+# the config's results_dir: results/ for the full run, results-smoke/ for the smoke run):
 #   results/identified/<setup>.json, <setup>_pairs.csv, <setup>_ramp.csv   friction identified
 #                                                (Sec. 2.3) and the ramp test (Sec. 2.2): sims.identify
 #   results/runs/<setup>/<experiment>/<case>/seed<k>.mcap   one simulated session (python -m sims run);
@@ -16,7 +17,14 @@
 #   results/report.html                          snakemake --report results/report.html
 #
 # Targets: all (default), claims, fig03, fig04, fig06 ... fig11, tables; a smoke run: --configfile workflow/config/smoke.yaml
+# Every rule has the package code it runs as an input (workflow/rules/common.smk): editing sims/ or
+# analysis/ reruns what depends on it.
+import sys
+
 from snakemake.utils import min_version, validate
+
+from sims.config import ConfigError, coerce_cli_values
+from sims.config import validate as check_config
 
 min_version("9.0")
 
@@ -24,7 +32,13 @@ min_version("9.0")
 configfile: "workflow/config/default.yaml"
 
 
-validate(config, "workflow/schemas/config.schema.yaml")
+# A bad config is refused here, before any job, in one line naming the key (sims.config).
+try:
+    check_config(coerce_cli_values(config), workflow=True)
+except ConfigError as error:
+    print(f"error: {error}", file=sys.stderr)
+    sys.exit(2)
+validate(config, "workflow/schemas/config.schema.yaml")  # fills the schema's defaults
 
 
 report: "workflow/report/workflow.rst"
@@ -44,8 +58,8 @@ rule all:
     input:
         tables("A"),
         tables("B"),
-        "results/tables/identified_vs_true.csv",
-        "results/claims.csv",
+        R("tables/identified_vs_true.csv"),
+        R("claims.csv"),
         figure("fig03"),
         figure("fig04"),
         figure("fig06"),

@@ -662,8 +662,9 @@ def make_claims(
         if logs
         else pd.DataFrame(columns=["setup", "window", "direction", "opposes"])
     )
+    from sims.files import write_csv, write_text
+
     claims = evaluate(tables, config)
     rows = pd.DataFrame([c.__dict__ for c in claims])
-    rows.to_csv(csv_out, index=False)
-    with open(md_out, "w") as f:
-        f.write(to_markdown(claims))
+    write_csv(rows, csv_out, index=False)
+    write_text(md_out, to_markdown(claims))

@@ -7,6 +7,7 @@ from collections.abc import Sequence
 import pandas as pd
 
 from analysis.stats import compare
+from sims.files import write_csv
 
 __all__ = ["make_sec6_tables", "summarize_sec6"]
 
@@ -35,6 +36,7 @@ def make_sec6_tables(
     """Pool per-run metric tables; write them, their summary and the peak t-tests (both
     directions pooled, as the movements alternate)."""
     metrics = pd.concat([pd.read_csv(p) for p in metric_csvs], ignore_index=True)
-    metrics.to_csv(metrics_out, index=False)
-    summarize_sec6(metrics).to_csv(summary_out, index=False, float_format="%.6g")
-    compare(metrics.assign(direction="both")).to_csv(ttests_out, index=False, float_format="%.6g")
+    write_csv(metrics, metrics_out, index=False)
+    write_csv(summarize_sec6(metrics), summary_out, index=False, float_format="%.6g")
+    ttests = compare(metrics.assign(direction="both"))
+    write_csv(ttests, ttests_out, index=False, float_format="%.6g")

@@ -30,8 +30,17 @@ def use() -> None:
 
 
 def save(fig: plt.Figure, png: str, pdf: str | None = None) -> None:
-    """Save a figure as PNG (and PDF) and close it."""
-    fig.savefig(png)
-    if pdf:
-        fig.savefig(pdf)
-    plt.close(fig)
+    """Save a figure as PNG (and PDF), each written whole or not at all, and close it.
+
+    The PDF carries no CreationDate, so that a rerun writes the same bytes.
+    """
+    from sims.files import atomic_path
+
+    try:
+        with atomic_path(png) as tmp:
+            fig.savefig(tmp, format="png")
+        if pdf:
+            with atomic_path(pdf) as tmp:
+                fig.savefig(tmp, format="pdf", metadata={"CreationDate": None})
+    finally:
+        plt.close(fig)

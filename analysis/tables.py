@@ -7,6 +7,7 @@ from collections.abc import Sequence
 import pandas as pd
 
 from analysis.stats import compare, summarize
+from sims.files import write_csv
 
 __all__ = ["TRACKING", "make_tables"]
 
@@ -20,9 +21,9 @@ def make_tables(
     """Pool per-run peak tables; write the pooled table, the force summary, the t-tests and the
     tracking summary (mean and sd of each tracking metric per case and direction)."""
     peaks = pd.concat([pd.read_csv(p) for p in peak_csvs], ignore_index=True)
-    peaks.to_csv(peaks_out, index=False)
-    summarize(peaks).to_csv(summary_out, index=False, float_format="%.6g")
-    compare(peaks).to_csv(ttests_out, index=False, float_format="%.6g")
+    write_csv(peaks, peaks_out, index=False)
+    write_csv(summarize(peaks), summary_out, index=False, float_format="%.6g")
+    write_csv(compare(peaks), ttests_out, index=False, float_format="%.6g")
     keys = ["setup", "case", "direction"]
     tracking = summarize(peaks, TRACKING[0])[[*keys, "n"]]
     for metric in TRACKING:
@@ -30,4 +31,4 @@ def make_tables(
             columns={"mean": f"{metric}_mean", "sd": f"{metric}_sd"}
         )
         tracking = tracking.merge(s.drop(columns="n"), on=keys)
-    tracking.to_csv(tracking_out, index=False, float_format="%.6g")
+    write_csv(tracking, tracking_out, index=False, float_format="%.6g")

@@ -8,6 +8,7 @@ so a run started by hand and one started by the workflow see the same parameters
 from __future__ import annotations
 
 import copy
+import math
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
@@ -18,6 +19,11 @@ import yaml
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_CONFIG = ROOT / "workflow" / "config" / "default.yaml"
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
+
+
+#: The most control ticks a session may have (chosen: 2e6 ticks, about 33 min at T = 1 ms, keeps a
+#: Setup B session's arrays near 1 GB).
+MAX_TICKS = 2.0e6
 
 
 class ConfigError(ValueError):
@@ -32,8 +38,120 @@ def _load_yaml(path: Path) -> Any:
         raise ConfigError(f"config file {path} does not exist") from None
 
 
-def validate(config: Mapping) -> None:
-    """Raise :class:`ConfigError` naming the first offending key, its value and what is allowed."""
+def _non_finite(node: Any, path: str = "") -> tuple[str, float] | None:
+    """The first key (dotted, with [i] for list items) whose value is a NaN or infinite number."""
+    if isinstance(node, Mapping):
+        for key, value in node.items():
+            found = _non_finite(value, f"{path}.{key}" if path else str(key))
+            if found:
+                return found
+    elif isinstance(node, list | tuple):
+        for i, value in enumerate(node):
+            found = _non_finite(value, f"{path}[{i}]")
+            if found:
+                return found
+    elif isinstance(node, float) and not math.isfinite(node):
+        return path, node
+    return None
+
+
+def _session_checks(config: Mapping) -> None:
+    """What one key alone cannot say about a session: the movement inside the beat, and a session
+    small enough for memory."""
+    hand, sec6 = config["hand"], config.get("sec6", {})
+    beat_s = 1.0 / hand["metronome_hz"]
+    period_s = sec6.get("movement_period_s", 5.0)
+    if hand["movement_duration_s"] >= min(beat_s, period_s):
+        raise ConfigError(
+            f"config key hand.movement_duration_s: {hand['movement_duration_s']} is not allowed: "
+            f"it must be shorter than the beat interval {beat_s:.4g} s and "
+            f"sec6.movement_period_s {period_s}"
+        )
+    n_cycles, n_moves = config["experiment"]["n_cycles"], sec6.get("n_movements", 10)
+    period = config["control_period_s"]
+    longest = max(hand["lead_in_s"] + 4 * n_cycles * beat_s, n_moves * period_s)
+    if longest / period > MAX_TICKS:
+        raise ConfigError(
+            f"config key control_period_s: {period} is not allowed with these sessions: the "
+            f"longest lasts {longest:.0f} s, {longest / period:.3g} ticks, more than {MAX_TICKS:g} "
+            "(memory); raise control_period_s or lower experiment.n_cycles / sec6.n_movements"
+        )
+
+
+def _analysis_checks(config: Mapping) -> None:
+    """What the workflow's analysis needs beyond the sessions: windows inside the beat and the
+    hold, and the figures' windows inside the sessions."""
+    exp, hand, sec6 = config["experiment"], config["hand"], config.get("sec6", {})
+    beat_s = 1.0 / hand["metronome_hz"]
+    window_s = exp.get("window_s", 1.5)
+    # The paper's 1.5 s windows at 0.667 Hz overlap the next beat by 0.7 ms (0.05 %): 0.1 % of
+    # overlap is tolerated.
+    if window_s > 1.001 * beat_s:
+        raise ConfigError(
+            f"config key experiment.window_s: {window_s} is not allowed: it must not exceed the "
+            f"beat interval 1/hand.metronome_hz = {beat_s:.4g} s by more than 0.1 % "
+            "(a window is one beat's movement)"
+        )
+    period_s = sec6.get("movement_period_s", 5.0)
+    if window_s >= period_s:
+        raise ConfigError(
+            f"config key experiment.window_s: {window_s} is not allowed: it must be shorter than "
+            f"sec6.movement_period_s = {period_s} (the hold follows the window)"
+        )
+    n_cycles, n_moves = exp["n_cycles"], sec6.get("n_movements", 10)
+    figures = config.get("figures", {})
+    for key, per_window, total in (
+        ("fig06_first_window", 2, 2 * n_cycles),
+        ("fig08_first_window", 4, 4 * n_cycles),
+        ("sec6_movement", 1, n_moves),
+    ):
+        first = figures.get(key, 0)
+        if first + per_window > total:
+            raise ConfigError(
+                f"config key figures.{key}: {first} is not allowed: the figure shows "
+                f"{per_window} window(s) from it, and the session has {total} (0…{total - 1})"
+            )
+
+
+#: Keys whose values are text by the schema: never read as numbers by :func:`coerce_cli_values`.
+_TEXT_KEYS = {"results_dir", "cases", "sec6_cases", "friction_source"}
+
+
+def coerce_cli_values(config: dict) -> dict:
+    """Snakemake's ``--config`` passes list items and nested values as strings (``seeds=[1]``
+    gives ``['1']``): read strings that spell numbers as those numbers (in place), except under
+    the keys whose values are text, so that a command works as typed."""
+
+    def number(value: Any, key: str) -> Any:
+        if key in _TEXT_KEYS:
+            return value
+        if isinstance(value, dict):
+            return {k: number(v, k) for k, v in value.items()}
+        if isinstance(value, list):
+            return [number(v, key) for v in value]
+        if isinstance(value, str):
+            text = value.strip()
+            if text.lstrip("+-").isdigit():
+                return int(text)
+            try:
+                return float(text)
+            except ValueError:
+                return value
+        return value
+
+    for key in list(config):
+        config[key] = number(config[key], key)
+    return config
+
+
+def validate(config: Mapping, workflow: bool = False) -> None:
+    """Raise :class:`ConfigError` naming the first offending key, its value and what is allowed.
+
+    Checks the schema, then what it cannot: NaN and infinite numbers (JSON Schema's bounds are
+    false for NaN, so it lets them through), the keys' relations in a session and whether the
+    physics step can represent the plants (:mod:`sims.regime`); with ``workflow``, also what the
+    workflow's analysis and figures need (:func:`_analysis_checks`).
+    """
     schema = _load_yaml(SCHEMA)
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
@@ -41,6 +159,36 @@ def validate(config: Mapping) -> None:
         e = errors[0]
         key = ".".join(str(p) for p in e.absolute_path) or "(top level)"
         raise ConfigError(f"config key {key}: {e.message}")
+    found = _non_finite(config)
+    if found:
+        raise ConfigError(f"config key {found[0]}: {found[1]} is not allowed: it must be finite")
+    _session_checks(config)
+    if workflow:
+        _analysis_checks(config)
+    from sims.regime import RegimeError, check_config
+
+    try:
+        check_config(config)
+    except RegimeError as e:
+        raise ConfigError(str(e)) from None
+
+
+def _parse_value(text: str) -> Any:
+    """A ``--set`` value as YAML, with numbers such as ``1e6`` or ``2e+6`` read as floats (YAML
+    1.1 reads them as strings, having no dot), also inside lists."""
+    value = yaml.safe_load(text)
+
+    def number(v: Any) -> Any:
+        if isinstance(v, list):
+            return [number(x) for x in v]
+        if isinstance(v, str):
+            try:
+                return float(v)
+            except ValueError:
+                return v
+        return v
+
+    return number(value)
 
 
 def apply_overrides(config: dict, overrides: Iterable[str]) -> dict:
@@ -58,7 +206,7 @@ def apply_overrides(config: dict, overrides: Iterable[str]) -> dict:
             node = node[part]
         if parts[-1] not in node:
             raise ConfigError(f"override {key!r}: no such key (known: {', '.join(node)})")
-        node[parts[-1]] = yaml.safe_load(value)
+        node[parts[-1]] = _parse_value(value)
     return out
 
 

@@ -6,6 +6,7 @@ writes its log (:mod:`sims.log`).
 
 from __future__ import annotations
 
+import hashlib
 import math
 import sys
 import time
@@ -434,6 +435,8 @@ EXPERIMENTS: dict[tuple[str, str], Callable[..., Session]] = {
     ("B", "sec6"): build_sec6_b,
 }
 SETUPS = sorted({setup for setup, _ in EXPERIMENTS})
+#: Joints each setup's compensator drives (and its friction file holds).
+N_JOINTS = {"A": 1, "B": 3}
 
 
 def session_s(config: Mapping, setup: str, experiment: str = "sec5") -> float:
@@ -441,6 +444,50 @@ def session_s(config: Mapping, setup: str, experiment: str = "sec5") -> float:
     if experiment == "sec6":
         return sec6_experimenter(config)[0].session_s
     return experimenter_params(config, setup).session_s
+
+
+def needs_friction(config: Mapping, setup: str, case: str) -> bool:
+    """Whether a session's compensator needs identified friction (a file, or identification)."""
+    source = config[f"setup_{setup.lower()}"]["compensator"]["friction_source"]
+    return case != "NC" and source == "identified"
+
+
+def source_hash() -> str:
+    """SHA-256 of the package's source (its ``.py`` files and models, by path): the provenance of
+    a log, so that a log written by other code is recognised."""
+    root = Path(__file__).resolve().parent
+    digest = hashlib.sha256()
+    for path in sorted([*root.glob("*.py"), *root.glob("models/*")]):
+        digest.update(path.relative_to(root).as_posix().encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def check_parameters(config: Mapping, setup: str, experiment: str = "sec5") -> None:
+    """Build the setup's plant and experimenter parameters from a validated config (no physics):
+    a value the parameter classes refuse raises :class:`ConfigError` naming its key."""
+    if setup == "A":
+        setup_a_params(config)
+    else:
+        setup_b_params(config)
+    if experiment == "sec6":
+        sec6_experimenter(config)
+    else:
+        experimenter_params(config, setup)
+
+
+def check_run_arguments(setup: str, case: str, seed: int, experiment: str) -> None:
+    if setup not in SETUPS:
+        raise ConfigError(f"setup = {setup!r} is not known; allowed: {', '.join(SETUPS)}")
+    experiments = sorted({e for _, e in EXPERIMENTS})
+    if experiment not in experiments:
+        raise ConfigError(
+            f"experiment = {experiment!r} is not known; allowed: {', '.join(experiments)}"
+        )
+    if case not in CASES:
+        raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}")
+    if not (isinstance(seed, int) and not isinstance(seed, bool) and 0 <= seed < 2**63):
+        raise ConfigError(f"seed = {seed!r} is not allowed: it must be an integer ≥ 0")
 
 
 def run(
@@ -451,33 +498,49 @@ def run(
     progress: Progress | None = None,
     experiment: str = "sec5",
     friction_file: str | Path | None = None,
+    friction_laws: tuple[FrictionLaw, ...] | None = None,
 ) -> RunLog:
-    """Run one session; the config is validated first, so bad input fails before any physics.
+    """Run one session; the arguments and config are checked first, so that bad input fails
+    before any physics, and the finished session is checked for having stayed in the physical
+    regime (:mod:`sims.regime`).
 
-    ``friction_file`` is the identified friction (sims.identify) for friction_source = identified.
+    ``friction_file`` is the identified friction (sims.identify) for friction_source = identified;
+    ``friction_laws`` the same laws already in memory (the file is then only recorded). The file is
+    read only where the compensator uses it.
+
+    Raises
+    ------
+    ConfigError
+        For bad input, naming the key or file; for a session that left the physical regime.
     """
-    if setup not in SETUPS:
-        raise ConfigError(f"setup = {setup!r} is not known; allowed: {', '.join(SETUPS)}")
-    experiments = sorted({e for _, e in EXPERIMENTS})
-    if experiment not in experiments:
-        raise ConfigError(
-            f"experiment = {experiment!r} is not known; allowed: {', '.join(experiments)}"
-        )
+    check_run_arguments(setup, case, seed, experiment)
     validate(config)
-    if case not in CASES:
-        raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}")
-    if not (isinstance(seed, int) and seed >= 0):
-        raise ConfigError(f"seed = {seed!r} is not allowed: it must be an integer ≥ 0")
-    identified = None
-    if friction_file is not None:
+    identified = friction_laws
+    if identified is None and friction_file is not None and needs_friction(config, setup, case):
         from sims.identify import laws_from_json
 
         identified = laws_from_json(friction_file)
-    session = EXPERIMENTS[setup, experiment](config, case, seed, identified)
+        if len(identified) != N_JOINTS[setup]:
+            raise ConfigError(
+                f"friction file {friction_file}: {len(identified)} joints; Setup {setup} has "
+                f"{N_JOINTS[setup]}"
+            )
+    try:
+        session = EXPERIMENTS[setup, experiment](config, case, seed, identified)
+    except ConfigError:
+        raise
+    except ValueError as e:  # a parameter class refused a value: still before any physics
+        raise ConfigError(str(e)) from None
     try:
         topics = closed_loop(session, config["control_period_s"], progress)
     finally:
         session.plant.close()
+    from sims.regime import RegimeError, check_session
+
+    try:
+        check_session(setup, topics, config["control_period_s"])
+    except RegimeError as e:
+        raise ConfigError(str(e)) from None
     message = {
         "setup": setup,
         "experiment": experiment,
@@ -485,6 +548,7 @@ def run(
         "seed": seed,
         "friction_file": None if friction_file is None else str(friction_file),
         "package_version": version("elastoplastic-fc-repro"),
+        "source_sha256": source_hash(),
         "config": dict(config),
     }
     return RunLog(message, session.plan.time_s, topics)
@@ -499,14 +563,22 @@ def run_to_file(
     show_progress: bool = True,
     experiment: str = "sec5",
     friction_file: str | Path | None = None,
+    friction_laws: tuple[FrictionLaw, ...] | None = None,
 ) -> RunLog:
-    """Run one session and write its MCAP log to ``out`` (atomically)."""
+    """Run one session and write its MCAP log to ``out`` (atomically; ``out`` is checked first)."""
+    from sims.files import check_output_path
+
+    check_output_path(out)
+    check_run_arguments(setup, case, seed, experiment)
+    validate(config)
     progress = None
     if show_progress and setup in SETUPS and experiment in ("sec5", "sec6"):
         total = session_s(config, setup, experiment)
         progress = Progress(f"{setup}/{experiment}/{case}/seed{seed}", total)
-    log = run(setup, case, seed, config, progress, experiment, friction_file)
-    if progress is not None:
-        progress.done()
+    try:
+        log = run(setup, case, seed, config, progress, experiment, friction_file, friction_laws)
+    finally:
+        if progress is not None:
+            progress.done()
     write_log(out, log.config, log.time_s, log.topics)
     return log

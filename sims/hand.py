@@ -36,6 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from sims.checks import require_positive
+from sims.config import ConfigError
 
 __all__ = [
     "Experimenter",
@@ -85,7 +86,7 @@ class ExperimenterParams:
         )
         require_positive("hand", self, nonnegative, zero_ok=True)
         if self.movement_duration_s >= self.beat_interval_s:
-            raise ValueError(
+            raise ConfigError(
                 f"hand.movement_duration_s = {self.movement_duration_s} is not allowed: "
                 f"it must be shorter than the beat interval {self.beat_interval_s:.3f} s"
             )
@@ -151,7 +152,9 @@ def plan_session(
     markers = np.asarray(markers, dtype=float)
     n = params.n_movements
     if markers.shape[0] != n + 1:
-        raise ValueError(f"markers has {markers.shape[0]} rows; n_movements + 1 = {n + 1} required")
+        raise ConfigError(
+            f"markers has {markers.shape[0]} rows; n_movements + 1 = {n + 1} required"
+        )
     interval = params.beat_interval_s
     beats = params.lead_in_s + interval * np.arange(n)
     asynchrony = rng.normal(params.asynchrony_mean_s, params.asynchrony_sd_fraction * interval, n)

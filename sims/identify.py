@@ -18,18 +18,19 @@ import json
 import math
 import os
 from collections.abc import Mapping
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
 from sims.compensator import FrictionLaw, PiecewiseLinear
+from sims.files import write_csv, write_text
 from sims.setup_a import SetupA
 from sims.setup_b import SetupB
 
 __all__ = [
     "fit_friction_law",
     "identify",
+    "identify_setup",
     "law_to_json",
     "laws_from_json",
     "ramp_test",
@@ -188,30 +189,81 @@ def law_to_json(law: FrictionLaw) -> dict:
     }
 
 
+def _friction_error(path, what: str) -> Exception:
+    from sims.config import ConfigError
+
+    return ConfigError(f"friction file {os.fspath(path)}: {what}")
+
+
 def laws_from_json(path: str | os.PathLike) -> tuple[FrictionLaw, ...]:
-    """The identified friction laws of a setup, one per joint (see :func:`write_identified`)."""
-    with open(path) as f:
-        data = json.load(f)
-    return tuple(
-        FrictionLaw(
-            j["F_p"], j["F_n"], PiecewiseLinear(tuple(j["phi_velocity"]), tuple(j["phi_force"]))
-        )
-        for j in data["joints"]
-    )
+    """The identified friction laws of a setup, one per joint (see :func:`write_identified`).
+
+    Raises
+    ------
+    sims.config.ConfigError
+        Naming the file and what is wrong with it: missing, not JSON, not of the shape
+        :func:`write_identified` writes, or a level that is not finite, negative, or beyond any
+        device's (:data:`sims.regime.FORCE_LIMIT`).
+    """
+    from sims.regime import FORCE_LIMIT
+
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except FileNotFoundError:
+        raise _friction_error(path, "does not exist (python -m sims identify writes it)") from None
+    except IsADirectoryError:
+        raise _friction_error(path, "is a directory, not a JSON file") from None
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise _friction_error(path, f"is not valid JSON ({e})") from None
+    joints = data.get("joints") if isinstance(data, dict) else None
+    if not isinstance(joints, list) or not joints:
+        raise _friction_error(path, 'has no "joints" list (not written by python -m sims identify)')
+    laws = []
+    for i, j in enumerate(joints):
+        keys = ("F_p", "F_n", "phi_velocity", "phi_force")
+        if not isinstance(j, dict) or any(k not in j for k in keys):
+            raise _friction_error(path, f"joints[{i}] lacks one of {', '.join(keys)}")
+        for k in ("F_p", "F_n"):
+            v = j[k]
+            if not isinstance(v, int | float) or not math.isfinite(v) or not 0 <= v <= FORCE_LIMIT:
+                raise _friction_error(
+                    path,
+                    f"joints[{i}].{k} = {v!r} is not allowed: it must be in [0, {FORCE_LIMIT:g}]",
+                )
+        try:
+            phi = PiecewiseLinear(tuple(j["phi_velocity"]), tuple(j["phi_force"]))
+            laws.append(FrictionLaw(j["F_p"], j["F_n"], phi))
+        except (TypeError, ValueError) as e:
+            raise _friction_error(path, f"joints[{i}]: {e}") from None
+        values = [*j["phi_velocity"], *j["phi_force"]]
+        if not all(math.isfinite(v) and abs(v) <= FORCE_LIMIT for v in values):
+            raise _friction_error(
+                path, f"joints[{i}]: Φ has values that are not finite or beyond {FORCE_LIMIT:g}"
+            )
+    return tuple(laws)
+
+
+def identify_setup(setup: str, config: Mapping) -> tuple[tuple[FrictionLaw, ...], pd.DataFrame]:
+    """Identify every joint of a setup: its friction laws and all (velocity, force) pairs."""
+    if setup not in ("A", "B"):
+        from sims.config import ConfigError
+
+        raise ConfigError(f"setup = {setup!r} is not known; allowed: A, B")
+    joints = range(1 if setup == "A" else 3)
+    all_pairs = [identify(setup, config, j) for j in joints]
+    laws = tuple(fit_friction_law(p) for p in all_pairs)
+    return laws, pd.concat(all_pairs, ignore_index=True)
 
 
 def write_identified(setup: str, config: Mapping, json_out: str, pairs_out: str) -> None:
     """Identify every joint of a setup; write the laws (JSON) and the pairs (CSV)."""
-    joints = range(1 if setup == "A" else 3)
-    all_pairs = [identify(setup, config, j) for j in joints]
-    laws = [fit_friction_law(p) for p in all_pairs]
+    laws, pairs = identify_setup(setup, config)
     units = {"A": ("N", "m/s"), "B": ("N m", "rad/s")}[setup]
     data = {
         "setup": setup,
         "units": {"force": units[0], "velocity": units[1]},
         "joints": [law_to_json(law) for law in laws],
     }
-    Path(json_out).parent.mkdir(parents=True, exist_ok=True)
-    with open(json_out, "w") as f:
-        json.dump(data, f, indent=2)
-    pd.concat(all_pairs, ignore_index=True).to_csv(pairs_out, index=False)
+    write_text(json_out, json.dumps(data, indent=2))
+    write_csv(pairs, pairs_out, index=False)

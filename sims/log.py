@@ -26,15 +26,17 @@ own decoding of the first message of each topic.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
-import tempfile
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
+
+from sims.files import atomic_path
 
 PACKAGE = "fcrepro"
 
@@ -145,15 +147,8 @@ def write_log(
     import foxglove
     from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
     fds = file_descriptor_set()
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)  # mkstemp's 0600 would make the log private
-    try:
+    with atomic_path(path) as tmp:
         ctx = foxglove.Context()
         options = MCAPWriteOptions(compression=MCAPCompression.Zstd, compression_threads=0)
         writer = foxglove.open_mcap(tmp, allow_overwrite=True, context=ctx, writer_options=options)
@@ -174,14 +169,12 @@ def write_log(
         cfg_channel.log(json.dumps(config, sort_keys=True).encode(), log_time=log_ns[0])
         logs = [c.log for c in channels]
         pairs = list(zip(logs, payloads, strict=True))
-        for i, t in enumerate(log_ns):
-            for log, data in pairs:
-                log(data[i], log_time=t)
-        writer.close()
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+        try:
+            for i, t in enumerate(log_ns):
+                for log, data in pairs:
+                    log(data[i], log_time=t)
+        finally:
+            writer.close()
 
 
 def to_frame(time_s: np.ndarray, columns: Mapping[str, np.ndarray]) -> pd.DataFrame:
@@ -207,6 +200,30 @@ def _message_class(schema_name: str, schema_data: bytes):
     return message_factory.GetMessageClass(pool.FindMessageTypeByName(schema_name))
 
 
+class LogError(ValueError):
+    """A log that cannot be read: missing, damaged (truncated, corrupt) or of another package
+    version. ``path`` names the file."""
+
+    def __init__(self, path: str | os.PathLike, reason: str) -> None:
+        self.path, self.reason = os.fspath(path), reason
+        super().__init__(f"log {self.path}: {reason}")
+
+
+@contextlib.contextmanager
+def damaged_logs_removed() -> Iterator[None]:
+    """For workflow jobs that read logs: a damaged log is removed, so that the workflow's next
+    run simulates it again (Snakemake reruns a job whose output is missing); the error says so."""
+    try:
+        yield
+    except LogError as e:
+        if Path(e.path).exists() and not e.reason.startswith("does not exist"):
+            Path(e.path).unlink()
+            raise LogError(
+                e.path, f"{e.reason}; removed it: run the workflow again to simulate it anew"
+            ) from None
+        raise
+
+
 def read_log(
     path: str | os.PathLike,
     topics: list[str] | None = None,
@@ -219,7 +236,31 @@ def read_log(
     columns ``field_0``, ``field_1``, … (a single value: ``field``). CRCs are validated.
     ``start_s`` and ``end_s`` limit the messages to [start_s, end_s) of simulated time, reading
     only the chunks that overlap it (the ``/config`` message is always read).
+
+    Raises
+    ------
+    LogError
+        If the file is missing, damaged (truncated, a CRC mismatch, not MCAP) or not a log of
+        this package; the message names the file.
     """
+    if not Path(path).is_file():
+        raise LogError(path, "does not exist (or is not a file)")
+    try:
+        return _read_log(path, topics, start_s, end_s)
+    except LogError:
+        raise
+    except ValueError as e:  # the layout checks of _decode
+        raise LogError(path, str(e)) from None
+    except Exception as e:  # mcap's EndOfFile, InvalidMagic, CRCValidationError, struct.error …
+        raise LogError(path, f"is damaged ({type(e).__name__}: {e})") from None
+
+
+def _read_log(
+    path: str | os.PathLike,
+    topics: list[str] | None,
+    start_s: float | None,
+    end_s: float | None,
+) -> tuple[dict, dict[str, pd.DataFrame]]:
     from mcap.reader import make_reader
 
     wanted = None if topics is None else ["/config", *topics]

@@ -21,6 +21,7 @@ from importlib import resources
 import pybullet as pb
 
 from sims.checks import require_positive
+from sims.config import ConfigError
 
 MOTOR_JOINT = 0
 END_EFFECTOR_JOINT = 1
@@ -64,14 +65,16 @@ class SetupAParams:
         require_positive("setup_a.plant", self, nonnegative, zero_ok=True)
         bias = abs(self.friction_positive_n - self.friction_negative_n) / 2
         if bias > 0 and bias >= self.coulomb_n:
-            raise ValueError(
+            raise ConfigError(
                 "setup_a.plant.friction_positive_n and friction_negative_n must be such that "
                 "|F_p − F_n|/2 < (F_p + F_n)/2 (the carriage must stick on its incline)"
             )
         if bias > 0 and bias > self.end_effector_mass_kg * self.gravity_m_per_s2:
-            raise ValueError(
-                "setup_a.plant: (F_p − F_n)/2 exceeds the end-effector's weight m_e g; "
-                "no incline can produce it"
+            raise ConfigError(
+                "setup_a.plant.friction_positive_n and friction_negative_n: (F_p − F_n)/2 = "
+                f"{bias:g} N exceeds the end-effector's weight m_e g = "
+                f"{self.end_effector_mass_kg * self.gravity_m_per_s2:g} N; no incline can "
+                "produce it"
             )
 
     @property

@@ -21,6 +21,7 @@ import numpy as np
 import pybullet as pb
 
 from sims.checks import require_positive
+from sims.config import ConfigError
 
 LINK_JOINTS = (0, 1, 2)
 GRIP_LINK = 3
@@ -255,7 +256,11 @@ class SetupB:
             pb.resetJointState(m, j, qi, physicsClientId=c)
         reached = pb.getLinkState(m, GRIP_LINK, computeForwardKinematics=1, physicsClientId=c)[0]
         if np.linalg.norm(np.subtract(reached, grip_position_m)) > 1e-6:
-            raise ValueError(f"grip position {list(grip_position_m)} m is out of the arm's reach")
+            where = ", ".join(f"{float(x):g}" for x in grip_position_m)
+            raise ConfigError(
+                f"grip position ({where}) m is out of the arm's reach (see "
+                "setup_b.experiment.first_corner_m, square_side_m and setup_b.sec6.points_m)"
+            )
         return list(q)
 
     def cartesian_inertia_kg(self, q: list[float]) -> np.ndarray:

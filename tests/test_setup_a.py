@@ -225,15 +225,22 @@ def test_cli_runs_and_reports_bad_input(tmp_path):
         [*base, "--case", "XD", "--out", str(tmp_path / "y.mcap")], capture_output=True, text=True
     )
     assert bad.returncode == 2
-    assert "case = 'XD' is not known" in bad.stderr
-    # the default friction_source is 'identified': without the file the run says what it needs
-    base[-1] = "setup_a.compensator.friction_source=identified"
-    need = subprocess.run(
-        [*base, "--case", "PD", "--out", str(tmp_path / "z.mcap")], capture_output=True, text=True
-    )
-    assert need.returncode == 2
-    assert "friction_source = 'identified' needs the identified friction" in need.stderr
+    assert bad.stderr.startswith("error: argument --case: invalid choice: 'XD'")
+    assert bad.stderr.count("\n") == 1
     assert not (tmp_path / "y.mcap").exists()
+
+
+def test_cli_identifies_first_when_no_friction_is_given(tmp_path):
+    """README's "one session by hand" command works as written in a fresh clone: with the
+    default friction_source (identified), no --friction and no results/identified/A.json, the
+    setup is identified first, in memory."""
+    out = tmp_path / "results" / "runs" / "A" / "sec5" / "PD" / "seed0.mcap"
+    cmd = [sys.executable, "-m", "sims", "run", "--setup", "A", "--case", "PD", "--seed", "0"]
+    cmd += ["--out", str(out.relative_to(tmp_path)), "--set", "experiment.n_cycles=1", "--quiet"]
+    done = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr
+    assert "identifying Setup A's friction first" in done.stderr
+    assert out.exists() and not (tmp_path / "results" / "identified").exists()
 
 
 @pytest.mark.slow

@@ -1,8 +1,10 @@
 """The workflow's smoke run end to end, in a temporary directory."""
 
+import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -11,27 +13,48 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
-@pytest.fixture(scope="module")
-def smoke(tmp_path_factory):
-    work = tmp_path_factory.mktemp("workflow")
+SMOKE = [
+    sys.executable,
+    "-m",
+    "snakemake",
+    "--cores",
+    "2",
+    "--configfile",
+    "workflow/config/smoke.yaml",
+]
+
+
+def _copy_project(work: Path) -> dict:
+    """The workflow and the packages in ``work``, and an environment that imports the copies (so
+    that a test may edit their code without touching the checkout)."""
     shutil.copy(ROOT / "Snakefile", work)
-    shutil.copytree(ROOT / "workflow", work / "workflow")
-    snakemake = [
-        sys.executable,
-        "-m",
-        "snakemake",
-        "--cores",
-        "2",
-        "--configfile",
-        "workflow/config/smoke.yaml",
-    ]
-    done = subprocess.run([*snakemake, "-q"], cwd=work, capture_output=True, text=True)
+    for folder in ("workflow", "sims", "analysis"):
+        shutil.copytree(ROOT / folder, work / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    return {**os.environ, "PYTHONPATH": str(work)}
+
+
+@pytest.fixture(scope="module")
+def smoke_work(tmp_path_factory):
+    work = tmp_path_factory.mktemp("workflow")
+    env = _copy_project(work)
+    done = subprocess.run([*SMOKE, "-q"], cwd=work, env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-3000:]
     report = subprocess.run(
-        [*snakemake, "--report", "results/report.html"], cwd=work, capture_output=True, text=True
+        [*SMOKE, "--report", "results-smoke/report.html"],
+        cwd=work,
+        env=env,
+        capture_output=True,
+        text=True,
     )
     assert report.returncode == 0, report.stderr[-3000:]
-    return work / "results"
+    return work, env
+
+
+@pytest.fixture(scope="module")
+def smoke(smoke_work):
+    work, _ = smoke_work
+    assert not (work / "results").exists()  # the smoke run never writes over the full run's
+    return work / "results-smoke"
 
 
 def test_every_target_exists(smoke):
@@ -91,3 +114,38 @@ def test_readme_shows_the_committed_claims():
     claims = (ROOT / "results" / "claims.md").read_text()
     block = readme.split("<!-- claims:start -->")[1].split("<!-- claims:end -->")[0].strip()
     assert block == claims[claims.index("| id |") :].strip()
+
+
+def _dry_run_jobs(work: Path, env: dict) -> str:
+    done = subprocess.run([*SMOKE, "-n"], cwd=work, env=env, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-2000:]
+    return done.stdout
+
+
+def test_an_analysis_setting_does_not_rerun_the_sessions(smoke_work):
+    """The simulations get only the keys they read: a new window length reruns the analysis."""
+    work, env = smoke_work
+    cmd = [*SMOKE, "-n", "--config", "sec6={rest_window_s: 0.4}"]
+    done = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "rule hold_metrics:" in done.stdout and "rule simulate:" not in done.stdout
+
+
+def _edit(path: Path) -> None:
+    """A real edit (Snakemake ignores a newer mtime when a small file's content is unchanged)."""
+    path.write_text(path.read_text() + "\n# edited by the test\n")
+    later = time.time() + 60  # newer than every output, whatever the clock's resolution
+    os.utime(path, (later, later))
+
+
+def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
+    """Package code is an input of its rules: after an edit the default command reruns what
+    depends on it, and nothing else (issue 12: results follow the code)."""
+    work, env = smoke_work
+    assert "Nothing to be done" in _dry_run_jobs(work, env)
+    _edit(work / "analysis" / "peaks.py")
+    jobs = _dry_run_jobs(work, env)
+    assert "rule peaks:" in jobs and "rule claims:" in jobs
+    assert "rule simulate:" not in jobs and "rule identify:" not in jobs
+    _edit(work / "sims" / "hand.py")
+    assert "rule simulate:" in _dry_run_jobs(work, env)

@@ -2,6 +2,7 @@
 # schema (workflow/schemas/config.schema.yaml) describes every key. "Chosen" marks a value that
 # the paper does not give, with the reason for it.
 
+results_dir: results        # the committed full run (the smoke run writes to results-smoke/)
 seeds: [0]                    # one session per case: 30 cycles give the paper's n = 30 windows a direction
 cases: [NC, C, CD, P, PD]     # Sec. 5
 sec6_cases: [alpha_N, alpha_H, algFC2]  # Sec. 6.2

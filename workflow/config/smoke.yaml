@@ -1,4 +1,6 @@
-# A smoke run of the whole DAG for CI: few cycles, everything else as the default.
+# A smoke run of the whole DAG for CI: few cycles, everything else as the default; its outputs go
+# to results-smoke/, never over the committed full run in results/.
+results_dir: results-smoke
 experiment:
   n_cycles: 3
 sec6:

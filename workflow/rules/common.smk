@@ -1,11 +1,46 @@
-# Shared helpers: target lists and input functions. No rule lives here.
+# Shared helpers: the results root, the code each stage runs, target lists and input functions.
+# No rule lives here.
 
+from pathlib import Path
+
+import analysis
+import sims
+
+#: Where every output goes (config key results_dir: results/ for the full run, results-smoke/ for
+#: the smoke run, so that a smoke run never overwrites the committed results).
+RESULTS = config.get("results_dir", "results")
+
+
+def R(path):
+    """A path under the results root."""
+    return f"{RESULTS}/{path}"
+
+
+def _code(package):
+    root = Path(package.__file__).resolve().parent
+    return sorted(str(p) for p in [*root.rglob("*.py"), *root.rglob("*.urdf"), *root.rglob("*.mplstyle")])
+
+
+#: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
+#: analysis stages are downstream of the simulations, so a sims edit reruns them too).
+SIMS_CODE = _code(sims)
+ANALYSIS_CODE = _code(analysis)
+
+#: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
+#: that changing them does not rerun the sessions.
+ANALYSIS_ONLY = {"experiment": ("window_s",), "sec6": ("rest_window_s", "rest_band_m")}
 SIM_KEYS = ("control_period_s", "experiment", "sec6", "setup_a", "setup_b", "hand")
 
 
 def sim_config():
-    """The part of the config a simulation reads (figure settings do not rerun simulations)."""
-    return {key: config[key] for key in SIM_KEYS}
+    """The part of the config a simulation reads (figure and analysis settings do not rerun it)."""
+    out = {}
+    for key in SIM_KEYS:
+        value = config[key]
+        if key in ANALYSIS_ONLY:
+            value = {k: v for k, v in value.items() if k not in ANALYSIS_ONLY[key]}
+        out[key] = value
+    return out
 
 
 def _per_run(pattern, setup, experiment="sec5", seeds=None):
@@ -22,28 +57,28 @@ def identify_config():
 
 def runs(setup, seeds=None, experiment="sec5"):
     """Every run log of a setup and experiment: one per configured case and seed."""
-    return _per_run("results/runs/{setup}/{experiment}/{case}/seed{seed}.mcap", setup, experiment, seeds)
+    return _per_run(R("runs/{setup}/{experiment}/{case}/seed{seed}.mcap"), setup, experiment, seeds)
 
 
 def peak_tables(wildcards):
     """Every per-run peak table (Sec. 5) of the setup in ``wildcards``."""
-    return _per_run("results/peaks/{setup}/{case}/seed{seed}.csv", wildcards.setup)
+    return _per_run(R("peaks/{setup}/{case}/seed{seed}.csv"), wildcards.setup)
 
 
 def sec6_tables(wildcards):
     """Every per-run Sec. 6 metric table of the setup in ``wildcards``."""
-    return _per_run("results/sec6/{setup}/{case}/seed{seed}.csv", wildcards.setup, "sec6")
+    return _per_run(R("sec6/{setup}/{case}/seed{seed}.csv"), wildcards.setup, "sec6")
 
 
 def tables(setup):
     """The pooled tables of a setup: Sec. 5 and Sec. 6."""
     kinds = ["peaks", "summary", "ttests", "tracking", "sec6_metrics", "sec6_summary", "sec6_ttests"]
-    return expand("results/tables/{setup}_{kind}.csv", setup=setup, kind=kinds)
+    return expand(R("tables/{setup}_{kind}.csv"), setup=setup, kind=kinds)
 
 
 def figure(name):
     """A figure's PNG and PDF."""
-    return [f"results/figures/{name}.png", f"results/figures/{name}.pdf"]
+    return [R(f"figures/{name}.png"), R(f"figures/{name}.pdf")]
 
 
 def first_seed_runs(setup, experiment="sec5"):
@@ -56,4 +91,11 @@ def identified_friction(wildcards):
     source = config[f"setup_{wildcards.setup.lower()}"]["compensator"]["friction_source"]
     if wildcards.case == "NC" or source == "truth":
         return []
-    return [f"results/identified/{wildcards.setup}.json"]
+    return [R(f"identified/{wildcards.setup}.json")]
+
+
+def c_session_log(setup):
+    """The first seed's case-C log of a setup (the reversal claims), or none if C is not configured."""
+    if "C" not in config["cases"]:
+        return []
+    return R(f"runs/{setup}/sec5/C/seed{config['seeds'][0]}.mcap")

@@ -1,13 +1,14 @@
 rule fig03:
     """Fig. 3: presliding displacement under a force ramp, Setup A and joint 0 of Setup B."""
     input:
-        ramp_a="results/identified/A_ramp.csv",
-        ramp_b="results/identified/B_ramp.csv",
+        ramp_a=R("identified/A_ramp.csv"),
+        ramp_b=R("identified/B_ramp.csv"),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig03.png", caption="../report/fig03.rst", category="Identification"),
-        pdf="results/figures/fig03.pdf",
+        png=report(R("figures/fig03.png"), caption="../report/fig03.rst", category="Identification"),
+        pdf=R("figures/fig03.pdf"),
     log:
-        "results/figures/fig03.log",
+        R("figures/fig03.log"),
     script:
         "../scripts/fig03.py"
 
@@ -15,13 +16,14 @@ rule fig03:
 rule fig04:
     """Fig. 4: the identified rate-dependent friction with its (velocity, force) pairs."""
     input:
-        laws=expand("results/identified/{setup}.json", setup=["A", "B"]),
-        pairs=expand("results/identified/{setup}_pairs.csv", setup=["A", "B"]),
+        laws=expand(R("identified/{setup}.json"), setup=["A", "B"]),
+        pairs=expand(R("identified/{setup}_pairs.csv"), setup=["A", "B"]),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig04.png", caption="../report/fig04.rst", category="Identification"),
-        pdf="results/figures/fig04.pdf",
+        png=report(R("figures/fig04.png"), caption="../report/fig04.rst", category="Identification"),
+        pdf=R("figures/fig04.pdf"),
     log:
-        "results/figures/fig04.log",
+        R("figures/fig04.log"),
     params:
         config=sim_config(),
     script:
@@ -31,12 +33,13 @@ rule fig04:
 rule fig06:
     """Fig. 6: one typical cycle of Setup A for the five cases."""
     input:
-        first_seed_runs("A"),
+        logs=first_seed_runs("A"),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig06.png", caption="../report/fig06.rst", category="Setup A"),
-        pdf="results/figures/fig06.pdf",
+        png=report(R("figures/fig06.png"), caption="../report/fig06.rst", category="Setup A"),
+        pdf=R("figures/fig06.pdf"),
     log:
-        "results/figures/fig06.log",
+        R("figures/fig06.log"),
     params:
         first_window=config["figures"]["fig06_first_window"],
         window_s=config["experiment"]["window_s"],
@@ -47,13 +50,14 @@ rule fig06:
 rule fig07:
     """Fig. 7: mean ± sd of the peak force per case and direction, Setup A, with t-test marks."""
     input:
-        summary="results/tables/A_summary.csv",
-        ttests="results/tables/A_ttests.csv",
+        summary=R("tables/A_summary.csv"),
+        ttests=R("tables/A_ttests.csv"),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig07.png", caption="../report/fig07.rst", category="Setup A"),
-        pdf="results/figures/fig07.pdf",
+        png=report(R("figures/fig07.png"), caption="../report/fig07.rst", category="Setup A"),
+        pdf=R("figures/fig07.pdf"),
     log:
-        "results/figures/fig07.log",
+        R("figures/fig07.log"),
     script:
         "../scripts/fig07.py"
 
@@ -61,12 +65,13 @@ rule fig07:
 rule fig08:
     """Fig. 8: one square cycle of Setup B for the five cases."""
     input:
-        first_seed_runs("B"),
+        logs=first_seed_runs("B"),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig08.png", caption="../report/fig08.rst", category="Setup B"),
-        pdf="results/figures/fig08.pdf",
+        png=report(R("figures/fig08.png"), caption="../report/fig08.rst", category="Setup B"),
+        pdf=R("figures/fig08.pdf"),
     log:
-        "results/figures/fig08.log",
+        R("figures/fig08.log"),
     params:
         first_window=config["figures"]["fig08_first_window"],
         window_s=config["experiment"]["window_s"],
@@ -77,13 +82,14 @@ rule fig08:
 rule fig09:
     """Fig. 9: mean ± sd of the peak force in each of four directions per case, Setup B."""
     input:
-        summary="results/tables/B_summary.csv",
-        ttests="results/tables/B_ttests.csv",
+        summary=R("tables/B_summary.csv"),
+        ttests=R("tables/B_ttests.csv"),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig09.png", caption="../report/fig09.rst", category="Setup B"),
-        pdf="results/figures/fig09.pdf",
+        png=report(R("figures/fig09.png"), caption="../report/fig09.rst", category="Setup B"),
+        pdf=R("figures/fig09.pdf"),
     log:
-        "results/figures/fig09.log",
+        R("figures/fig09.log"),
     script:
         "../scripts/fig09.py"
 
@@ -92,12 +98,13 @@ rule fig10:
     """Fig. 10: one movement and its hold on Setup A for alpha_N, alpha_H and algFC2, with the metrics."""
     input:
         logs=first_seed_runs("A", experiment="sec6"),
-        summary="results/tables/A_sec6_summary.csv",
+        summary=R("tables/A_sec6_summary.csv"),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig10.png", caption="../report/fig10.rst", category="Setup A"),
-        pdf="results/figures/fig10.pdf",
+        png=report(R("figures/fig10.png"), caption="../report/fig10.rst", category="Setup A"),
+        pdf=R("figures/fig10.pdf"),
     log:
-        "results/figures/fig10.log",
+        R("figures/fig10.log"),
     params:
         movement=config["figures"]["sec6_movement"],
         period_s=config["sec6"]["movement_period_s"],
@@ -109,12 +116,13 @@ rule fig11:
     """Fig. 11: one movement and its hold on Setup B for alpha_N, alpha_H and algFC2, with the metrics."""
     input:
         logs=first_seed_runs("B", experiment="sec6"),
-        summary="results/tables/B_sec6_summary.csv",
+        summary=R("tables/B_sec6_summary.csv"),
+        code=ANALYSIS_CODE,
     output:
-        png=report("results/figures/fig11.png", caption="../report/fig11.rst", category="Setup B"),
-        pdf="results/figures/fig11.pdf",
+        png=report(R("figures/fig11.png"), caption="../report/fig11.rst", category="Setup B"),
+        pdf=R("figures/fig11.pdf"),
     log:
-        "results/figures/fig11.log",
+        R("figures/fig11.log"),
     params:
         movement=config["figures"]["sec6_movement"],
         period_s=config["sec6"]["movement_period_s"],

@@ -1,10 +1,12 @@
 rule identify:
     """Identify a setup's friction (Sec. 2.3): F_p, F_n and Φ per joint, from actuator force and encoder."""
+    input:
+        code=SIMS_CODE,
     output:
-        laws="results/identified/{setup}.json",
-        pairs="results/identified/{setup}_pairs.csv",
+        laws=R("identified/{setup}.json"),
+        pairs=R("identified/{setup}_pairs.csv"),
     log:
-        "results/identified/{setup}.log",
+        R("identified/{setup}.log"),
     params:
         config=identify_config(),
     wildcard_constraints:
@@ -15,10 +17,12 @@ rule identify:
 
 rule ramp:
     """The presliding ramp test of Fig. 3 on a setup (joint 0 on Setup B)."""
+    input:
+        code=SIMS_CODE,
     output:
-        "results/identified/{setup}_ramp.csv",
+        R("identified/{setup}_ramp.csv"),
     log:
-        "results/identified/{setup}_ramp.log",
+        R("identified/{setup}_ramp.log"),
     params:
         config=identify_config(),
     wildcard_constraints:
@@ -30,12 +34,13 @@ rule ramp:
 rule identified_vs_true:
     """The identified friction against the plants' ground truth."""
     input:
-        laws=expand("results/identified/{setup}.json", setup=["A", "B"]),
-        pairs=expand("results/identified/{setup}_pairs.csv", setup=["A", "B"]),
+        laws=expand(R("identified/{setup}.json"), setup=["A", "B"]),
+        pairs=expand(R("identified/{setup}_pairs.csv"), setup=["A", "B"]),
+        code=ANALYSIS_CODE,
     output:
-        report("results/tables/identified_vs_true.csv", caption="../report/identified.rst", category="Tables"),
+        report(R("tables/identified_vs_true.csv"), caption="../report/identified.rst", category="Tables"),
     log:
-        "results/tables/identified_vs_true.log",
+        R("tables/identified_vs_true.log"),
     params:
         config=sim_config(),
     script:

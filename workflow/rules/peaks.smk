@@ -1,11 +1,12 @@
 rule peaks:
     """The 1.5 s windowed force peaks of one run (analysis.peaks)."""
     input:
-        "results/runs/{setup}/sec5/{case}/seed{seed}.mcap",
+        log=R("runs/{setup}/sec5/{case}/seed{seed}.mcap"),
+        code=ANALYSIS_CODE,
     output:
-        "results/peaks/{setup}/{case}/seed{seed}.csv",
+        R("peaks/{setup}/{case}/seed{seed}.csv"),
     log:
-        "results/peaks/{setup}/{case}/seed{seed}.log",
+        R("peaks/{setup}/{case}/seed{seed}.log"),
     params:
         window_s=config["experiment"]["window_s"],
     script:
@@ -15,11 +16,12 @@ rule peaks:
 rule hold_metrics:
     """The Sec. 6.2 metrics of one run: peak per movement, and travel and rest in each hold (analysis.hold)."""
     input:
-        "results/runs/{setup}/sec6/{case}/seed{seed}.mcap",
+        log=R("runs/{setup}/sec6/{case}/seed{seed}.mcap"),
+        code=ANALYSIS_CODE,
     output:
-        "results/sec6/{setup}/{case}/seed{seed}.csv",
+        R("sec6/{setup}/{case}/seed{seed}.csv"),
     log:
-        "results/sec6/{setup}/{case}/seed{seed}.log",
+        R("sec6/{setup}/{case}/seed{seed}.log"),
     params:
         window_s=config["experiment"]["window_s"],
         rest_window_s=config["sec6"]["rest_window_s"],

@@ -2,10 +2,11 @@ rule simulate:
     """One experimenter session on a setup, experiment and compensator case (sims.experiment)."""
     input:
         friction=identified_friction,
+        code=SIMS_CODE,
     output:
-        "results/runs/{setup}/{experiment}/{case}/seed{seed}.mcap",
+        R("runs/{setup}/{experiment}/{case}/seed{seed}.mcap"),
     log:
-        "results/runs/{setup}/{experiment}/{case}/seed{seed}.log",
+        R("runs/{setup}/{experiment}/{case}/seed{seed}.log"),
     params:
         config=sim_config(),
     wildcard_constraints:

@@ -1,14 +1,15 @@
 rule stats:
     """Pooled peaks, mean ± sd per case and direction, and t-tests between cases (analysis.stats)."""
     input:
-        peak_tables,
+        peaks=peak_tables,
+        code=ANALYSIS_CODE,
     output:
-        peaks="results/tables/{setup}_peaks.csv",
-        summary=report("results/tables/{setup}_summary.csv", caption="../report/summary.rst", category="Tables"),
-        ttests=report("results/tables/{setup}_ttests.csv", caption="../report/ttests.rst", category="Tables"),
-        tracking=report("results/tables/{setup}_tracking.csv", caption="../report/tracking.rst", category="Tables"),
+        peaks=R("tables/{setup}_peaks.csv"),
+        summary=report(R("tables/{setup}_summary.csv"), caption="../report/summary.rst", category="Tables"),
+        ttests=report(R("tables/{setup}_ttests.csv"), caption="../report/ttests.rst", category="Tables"),
+        tracking=report(R("tables/{setup}_tracking.csv"), caption="../report/tracking.rst", category="Tables"),
     log:
-        "results/tables/{setup}_stats.log",
+        R("tables/{setup}_stats.log"),
     script:
         "../scripts/stats.py"
 
@@ -16,13 +17,14 @@ rule stats:
 rule sec6_stats:
     """Sec. 6.2: pooled metrics, their summary per case, and t-tests of the peaks (analysis.sec6_tables)."""
     input:
-        sec6_tables,
+        metrics=sec6_tables,
+        code=ANALYSIS_CODE,
     output:
-        metrics="results/tables/{setup}_sec6_metrics.csv",
-        summary=report("results/tables/{setup}_sec6_summary.csv", caption="../report/sec6_summary.rst", category="Tables"),
-        ttests=report("results/tables/{setup}_sec6_ttests.csv", caption="../report/ttests.rst", category="Tables"),
+        metrics=R("tables/{setup}_sec6_metrics.csv"),
+        summary=report(R("tables/{setup}_sec6_summary.csv"), caption="../report/sec6_summary.rst", category="Tables"),
+        ttests=report(R("tables/{setup}_sec6_ttests.csv"), caption="../report/ttests.rst", category="Tables"),
     log:
-        "results/tables/{setup}_sec6_stats.log",
+        R("tables/{setup}_sec6_stats.log"),
     script:
         "../scripts/sec6_stats.py"
 

@@ -14,39 +14,61 @@ $defs:
   number3: {type: array, items: {type: number}, minItems: 3, maxItems: 3}
 
 properties:
+  results_dir:
+    description: >
+      Folder of every output of the workflow. The full reproduction writes to results/ (its
+      tables, figures and claims are committed); the smoke run to results-smoke/ (ignored by git),
+      so that a smoke run can never overwrite or be committed as the full run's results. (An
+      output folder in the config, against STYLE.md's advice, because the smoke run is chosen by
+      its config file alone.)
+    type: string
+    pattern: "^[A-Za-z0-9_.][A-Za-z0-9_./-]*$"
+    default: results
   seeds:
     description: RNG seeds; one seed is one experimenter session per case.
     type: array
     items: {type: integer, minimum: 0}
     minItems: 1
+    uniqueItems: true
     default: [0]
   cases:
     description: Compensator cases of Sec. 5 to run (names as in sims.compensator.CASES).
     type: array
     items: {enum: [NC, C, CD, P, PD, alpha_N, alpha_H, algFC2]}
     minItems: 1
+    uniqueItems: true
     default: [NC, C, CD, P, PD]
   sec6_cases:
     description: Cases of Sec. 6.2 to run.
     type: array
     items: {enum: [NC, C, CD, P, PD, alpha_N, alpha_H, algFC2]}
     minItems: 1
+    uniqueItems: true
     default: [alpha_N, alpha_H, algFC2]
   control_period_s:
-    description: T (s), the sampling interval of the controller (Sec. 5).
-    $ref: "#/$defs/positive"
+    description: >
+      T (s), the sampling interval of the controller (Sec. 5: 1 ms). Bounded to [0.1 ms, 10 ms]
+      (chosen: a tenth to ten times the paper's T; outside it a session needs more memory than a
+      laptop has, or the controller no longer samples the belt and drive modes).
+    type: number
+    minimum: 0.0001
+    maximum: 0.01
     default: 0.001
 
   experiment:
     description: The Sec. 5 experiment, shared by the setups.
     type: object
     additionalProperties: false
-    required: [n_cycles, window_s]
+    required: [n_cycles]
     properties:
       n_cycles:
-        description: Cycles per session (a cycle is one movement each way); Sec. 5.1 uses 30.
+        description: >
+          Cycles per session (a cycle is one movement each way); Sec. 5.1 uses 30. At most 300
+          (chosen: ten times the paper's, about 30 min of Setup B; a session's arrays stay below
+          about 1 GB).
         type: integer
         minimum: 1
+        maximum: 300
         default: 30
       window_s:
         description: (s) Length of the window after each beat over which a force peak is taken (Sec. 5.1).
@@ -60,13 +82,16 @@ properties:
     default: {}
     properties:
       n_movements:
-        description: Movements per session, alternating between the two points.
+        description: Movements per session, alternating between the two points; at most 300 (chosen, as n_cycles).
         type: integer
         minimum: 1
+        maximum: 300
         default: 10
       movement_period_s:
-        description: (s) Time from one movement's start to the next (movement plus hold).
-        $ref: "#/$defs/positive"
+        description: "(s) Time from one movement's start to the next (movement plus hold); at most 60 s (chosen: a hold longer than a minute is not a hold)."
+        type: number
+        exclusiveMinimum: 0
+        maximum: 60
         default: 5.0
       rest_window_s:
         description: (s) The device is at rest once its encoder has not changed for this long.
@@ -106,11 +131,14 @@ properties:
         type: array
         items: {$ref: "#/$defs/positive"}
         minItems: 2
+        maxItems: 20
+        uniqueItems: true
         default: [0.5, 1.0, 2.0, 4.0]
       cycles:
-        description: Cycles per frequency; the first is dropped as a transient.
+        description: "Cycles per frequency; the first is dropped as a transient. At most 50 (chosen: bounds the identification's length)."
         type: integer
         minimum: 2
+        maximum: 50
         default: 4
       peak_window_s:
         description: (s) Window of the encoder velocity and force average at each velocity peak.
@@ -131,8 +159,10 @@ properties:
             $ref: "#/$defs/positive"
             default: 2.0
           max_duration_s:
-            description: (s) Longest ramp.
-            $ref: "#/$defs/positive"
+            description: "(s) Longest ramp; at most 600 s (chosen: bounds the ramp test's length)."
+            type: number
+            exclusiveMinimum: 0
+            maximum: 600
             default: 20.0
       setup_a:
         description: Setup A's identification cycles.
@@ -240,9 +270,10 @@ properties:
             $ref: "#/$defs/nonnegative"
             default: 9.81
           physics_substeps:
-            description: PyBullet steps per control period (the belt spring is applied at each).
+            description: "PyBullet steps per control period (the belt spring is applied at each); at most 64 (chosen: 16 µs at T = 1 ms, far finer than any convergence check needs)."
             type: integer
             minimum: 1
+            maximum: 64
             default: 4
       compensator:
         description: The compensator's parameters on Setup A (Sec. 5.1).
@@ -365,14 +396,16 @@ properties:
             $ref: "#/$defs/nonnegative"
             default: 9.81
           solver_inner_iterations:
-            description: Bullet's numNonContactInnerIterations, for the coupled friction motors.
+            description: "Bullet's numNonContactInnerIterations, for the coupled friction motors; at most 100 (chosen: 10 already holds the arm without creep)."
             type: integer
             minimum: 1
+            maximum: 100
             default: 10
           physics_substeps:
-            description: PyBullet steps per control period (the drive springs are applied at each).
+            description: PyBullet steps per control period (the drive springs are applied at each); at most 64 (chosen, as Setup A's).
             type: integer
             minimum: 1
+            maximum: 64
             default: 4
       compensator:
         description: The three compensators' parameters on Setup B (Sec. 5.2).
@@ -493,8 +526,10 @@ properties:
         $ref: "#/$defs/positive"
         default: 0.667
       lead_in_s:
-        description: (s) Rest before the first beat; skipped by the analysis.
-        $ref: "#/$defs/nonnegative"
+        description: (s) Rest before the first beat; skipped by the analysis. At most 60 s (chosen).
+        type: number
+        minimum: 0
+        maximum: 60
         default: 1.5
       movement_duration_s:
         description: (s) Mean duration of a planned minimum-jerk movement.

@@ -1,10 +1,11 @@
 """Snakemake script of rule claims."""
 
-import sys
-
 from analysis.claims import make_claims
+from sims.files import start_job
+from sims.log import damaged_logs_removed
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
-inputs = dict(snakemake.input.items())
-p, out = snakemake.params, snakemake.output
-make_claims(inputs, p.config, p.window_s, out.csv, out.md)
+start_job(snakemake.log[0])
+with damaged_logs_removed():
+    inputs = dict(snakemake.input.items())
+    p, out = snakemake.params, snakemake.output
+    make_claims(inputs, p.config, p.window_s, out.csv, out.md)

@@ -1,9 +1,8 @@
 """Snakemake script of rule fig03."""
 
-import sys
-
 from analysis.figures.fig03 import from_tables
+from sims.files import start_job
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
+start_job(snakemake.log[0])
 i, out = snakemake.input, snakemake.output
 from_tables(i.ramp_a, i.ramp_b, out.png, out.pdf)

@@ -1,10 +1,9 @@
 """Snakemake script of rule fig04."""
 
-import sys
-
 from analysis.figures.fig04 import draw
+from sims.files import start_job
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
+start_job(snakemake.log[0])
 i, out = snakemake.input, snakemake.output
 laws, pairs = dict(zip("AB", i.laws, strict=True)), dict(zip("AB", i.pairs, strict=True))
 draw(snakemake.params.config, laws, pairs, out.png, out.pdf)

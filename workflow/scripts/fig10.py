@@ -1,9 +1,10 @@
 """Snakemake script of rule fig10."""
 
-import sys
-
 from analysis.figures.fig10 import from_runs
+from sims.files import start_job
+from sims.log import damaged_logs_removed
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
-i, p, out = snakemake.input, snakemake.params, snakemake.output
-from_runs(i.logs, i.summary, p.movement, p.period_s, out.png, out.pdf)
+start_job(snakemake.log[0])
+with damaged_logs_removed():
+    i, p, out = snakemake.input, snakemake.params, snakemake.output
+    from_runs(i.logs, i.summary, p.movement, p.period_s, out.png, out.pdf)

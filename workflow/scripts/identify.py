@@ -1,9 +1,8 @@
 """Snakemake script of rule identify."""
 
-import sys
-
+from sims.files import start_job
 from sims.identify import write_identified
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
+start_job(snakemake.log[0])
 out = snakemake.output
 write_identified(snakemake.wildcards.setup, snakemake.params.config, out.laws, out.pairs)

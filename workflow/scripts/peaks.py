@@ -1,8 +1,13 @@
 """Snakemake script of rule peaks."""
 
-import sys
-
 from analysis.peaks import extract_file
+from sims.files import start_job, write_csv
+from sims.log import damaged_logs_removed
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
-extract_file(snakemake.input[0], snakemake.params.window_s).to_csv(snakemake.output[0], index=False)
+start_job(snakemake.log[0])
+with damaged_logs_removed():
+    write_csv(
+        extract_file(snakemake.input.log, snakemake.params.window_s),
+        snakemake.output[0],
+        index=False,
+    )

@@ -1,10 +1,8 @@
 """Snakemake script of rule ramp."""
 
-import sys
-
+from sims.files import start_job, write_csv
 from sims.identify import ramp_test
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
-ramp_test(snakemake.wildcards.setup, snakemake.params.config).to_csv(
-    snakemake.output[0], index=False
-)
+start_job(snakemake.log[0])
+table = ramp_test(snakemake.wildcards.setup, snakemake.params.config)
+write_csv(table, snakemake.output[0], index=False)

@@ -1,9 +1,8 @@
 """Snakemake script of rule sec6_stats."""
 
-import sys
-
 from analysis.sec6_tables import make_sec6_tables
+from sims.files import start_job
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
+start_job(snakemake.log[0])
 out = snakemake.output
-make_sec6_tables(snakemake.input, out.metrics, out.summary, out.ttests)
+make_sec6_tables(snakemake.input.metrics, out.metrics, out.summary, out.ttests)

@@ -1,10 +1,9 @@
 """Snakemake script of rule simulate."""
 
-import sys
-
 from sims.experiment import run_to_file
+from sims.files import start_job
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
+start_job(snakemake.log[0])
 w = snakemake.wildcards
 friction = snakemake.input.friction[0] if snakemake.input.friction else None
 run_to_file(

@@ -1,9 +1,8 @@
 """Snakemake script of rule stats."""
 
-import sys
-
 from analysis.tables import make_tables
+from sims.files import start_job
 
-sys.stderr = open(snakemake.log[0], "w")  # noqa: SIM115 (stays open for the job's lifetime)
+start_job(snakemake.log[0])
 out = snakemake.output
-make_tables(snakemake.input, out.peaks, out.summary, out.ttests, out.tracking)
+make_tables(snakemake.input.peaks, out.peaks, out.summary, out.ttests, out.tracking)

@@ -1,0 +1,284 @@
+"""Every bad input is refused in one line ``error: …`` naming the key or file, exit status 2, before
+any physics where it can be judged up front, and leaves no output behind (issue 12).
+
+The CLI cases run ``sims.__main__.main`` in-process (the same code path as ``python -m sims``,
+without an interpreter start-up per case); a few run as real processes to check stderr as a user
+sees it, and the workflow's config is checked through Snakemake itself.
+"""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from sims.__main__ import main
+
+ROOT = Path(__file__).resolve().parents[1]
+SMALL = ["--set", "experiment.n_cycles=1", "--set", "sec6.n_movements=1", "--quiet"]
+
+
+def _run(tmp_path, argv, capsys):
+    """main(argv) in ``tmp_path``: (status, stderr, files left there)."""
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        status = main(argv)
+    except SystemExit as e:  # argparse's errors
+        status = e.code
+    finally:
+        os.chdir(cwd)
+    err = capsys.readouterr().err
+    return status, err, sorted(p.name for p in tmp_path.rglob("*"))
+
+
+def _run_args(*extra, case="PD", setup="A", out="x.mcap"):
+    return ["run", "--setup", setup, "--case", case, "--out", out, *SMALL, *extra]
+
+
+def _set(*pairs, setup="A", case="PD"):
+    """A run with each of ``pairs`` as a ``--set`` override."""
+    return _run_args(*[x for p in pairs for x in ("--set", p)], setup=setup, case=case)
+
+
+def _ident(out="a.json", pairs="p.csv", setup="A"):
+    return ["identify", "--setup", setup, "--out", out, "--pairs", pairs]
+
+
+# (id, argv, what the one line must name)
+CLI_CASES = [
+    ("setup-unknown", _run_args(setup="C"), "'C'"),
+    ("setup-lower-case", _run_args(setup="a"), "'a'"),
+    ("case-unknown", _run_args(case="XD"), "'XD'"),
+    ("experiment-unknown", [*_run_args(), "--experiment", "sec7"], "sec7"),
+    ("seed-negative", [*_run_args(), "--seed", "-1"], "seed = -1"),
+    ("seed-not-a-number", [*_run_args(), "--seed", "one"], "--seed"),
+    ("out-empty", _run_args(out=""), "--out = ''"),
+    ("out-a-directory", _run_args(out="."), "is a directory"),
+    ("out-unwritable", _run_args(out="/proc/x.mcap"), "cannot be written"),
+    ("identify-setup-unknown", _ident(setup="C"), "'C'"),
+    ("identify-out-dir", _ident(out="."), "--out"),
+    ("identify-pairs-empty", _ident(pairs=""), "--pairs"),
+    ("override-no-equals", [*_run_args(), "--set", "control_period_s"], "dotted.key=value"),
+    ("override-unknown-key", _set("setup_a.plant.mass=1"), "no such key"),
+    ("override-not-a-section", _set("seeds.x=1"), "not a section"),
+    ("config-file-missing", [*_run_args(), "--config", "nope.yaml"], "nope.yaml"),
+    ("period-nan", _set("control_period_s=.nan"), "control_period_s"),
+    ("period-inf", _set("control_period_s=.inf"), "control_period_s"),
+    ("period-tiny", _set("control_period_s=1e-9"), "control_period_s"),
+    ("period-huge", _set("control_period_s=1e30"), "control_period_s"),
+    ("period-coarse", _set("control_period_s=0.01"), "physics_substeps"),
+    ("substeps-huge", _set("setup_a.plant.physics_substeps=1e6"), "physics_substeps"),
+    ("cycles-huge", _set("experiment.n_cycles=1e7"), "experiment.n_cycles"),
+    ("cycles-zero", _set("experiment.n_cycles=0"), "experiment.n_cycles"),
+    ("belt-stiff", _set("setup_a.plant.belt_stiffness_n_per_m=1e30"), "belt_stiffness"),
+    ("belt-negative", _set("setup_a.plant.belt_stiffness_n_per_m=-1"), "belt_stiffness"),
+    ("belt-damped", _set("setup_a.plant.belt_damping_ratio=1000"), "belt_damping_ratio"),
+    ("drive-stiff", _set("setup_b.plant.joint_stiffness_nm_per_rad=[1e30,1e30,1e30]",
+                         setup="B", case="NC"), "joint_stiffness"),
+    ("drive-list-short", _set("setup_b.plant.reduction=[100,224]"), "reduction"),
+    ("hand-stiff", _set("hand.stiffness_n_per_m=1e30"), "hand.stiffness_n_per_m"),
+    ("hand-mass-text", _set("hand.hand_mass_kg=heavy"), "hand.hand_mass_kg"),
+    ("hold-stiff", _set("sec6.hold.stiffness_n_per_m=1e30"), "sec6.hold"),
+    ("duration-beyond-beat", _set("hand.movement_duration_s=2.0"), "movement_duration_s"),
+    ("friction-asymmetry", _set("setup_a.plant.friction_negative_n=100"), "friction"),
+    ("friction-source", _set("setup_a.compensator.friction_source=guess"), "friction_source"),
+    ("rate-w-above-1", _set("setup_a.sec6.rate_w=2"), "rate_w"),
+    ("corner-out-of-reach", _set("setup_b.experiment.first_corner_m=[2,0,0.3]", setup="B",
+                                 case="NC"), "out of the arm's reach"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(
+    ("argv", "named"), [c[1:] for c in CLI_CASES], ids=[c[0] for c in CLI_CASES]
+)
+def test_cli_refuses_in_one_line(tmp_path, capsys, argv, named):
+    t0 = time.perf_counter()
+    status, err, left = _run(tmp_path, argv, capsys)
+    assert status == 2, err
+    assert err.startswith("error: ") and err.count("\n") == 1, err
+    assert named in err
+    assert left == []  # nothing written, not even a folder
+    assert time.perf_counter() - t0 < 5  # refused up front, not after a simulation
+
+
+def _friction(tmp_path, content) -> str:
+    path = tmp_path / "friction.json"
+    path.write_text(content if isinstance(content, str) else json.dumps(content))
+    return str(path)
+
+
+GOOD_JOINT = {"F_p": 35.0, "F_n": 25.0, "phi_velocity": [-1.0, 1.0], "phi_force": [-50.0, 50.0]}
+FRICTION_CASES = [
+    ("missing", None, "does not exist"),
+    ("empty", "", "not valid JSON"),
+    ("corrupt", '{"joints": [', "not valid JSON"),
+    ("a-list", [1, 2], '"joints"'),
+    ("no-joints", {"setup": "A"}, '"joints"'),
+    ("joints-empty", {"joints": []}, '"joints"'),
+    ("joint-not-a-mapping", {"joints": [3]}, "joints[0]"),
+    ("key-missing", {"joints": [{"F_p": 1.0}]}, "joints[0] lacks"),
+    ("level-huge", {"joints": [dict(GOOD_JOINT, F_p=1e30)]}, "joints[0].F_p"),
+    ("level-negative", {"joints": [dict(GOOD_JOINT, F_n=-1.0)]}, "joints[0].F_n"),
+    ("level-text", {"joints": [dict(GOOD_JOINT, F_p="high")]}, "joints[0].F_p"),
+    ("phi-unequal", {"joints": [dict(GOOD_JOINT, phi_force=[1.0])]}, "joints[0]"),
+    ("phi-not-increasing", {"joints": [dict(GOOD_JOINT, phi_velocity=[1.0, -1.0])]}, "joints[0]"),
+    ("wrong-joint-count", {"joints": [GOOD_JOINT, GOOD_JOINT]}, "2 joints; Setup A has 1"),
+]
+
+
+@pytest.mark.parametrize(
+    ("content", "named"), [c[1:] for c in FRICTION_CASES], ids=[c[0] for c in FRICTION_CASES]
+)
+def test_a_bad_friction_file_is_named(tmp_path, capsys, content, named):
+    path = str(tmp_path / "nofile.json") if content is None else _friction(tmp_path, content)
+    out = tmp_path / "out"
+    out.mkdir()
+    status, err, left = _run(out, [*_run_args(), "--friction", path], capsys)
+    assert status == 2, err
+    assert err.startswith(f"error: friction file {path}"), err
+    assert err.count("\n") == 1 and named in err
+    assert left == []
+
+
+def test_the_friction_file_is_not_read_where_no_compensator_uses_it(tmp_path, capsys):
+    """NC has no compensator and friction_source truth ignores the file: a broken file is fine."""
+    path = _friction(tmp_path, "{broken")
+    truth = ["--set", "setup_a.compensator.friction_source=truth"]
+    for argv in (_run_args("--friction", path, case="NC"), _run_args("--friction", path, *truth)):
+        status, err, _ = _run(tmp_path, argv, capsys)
+        assert status == 0, err
+
+
+def test_a_run_that_leaves_the_physical_regime_is_refused(tmp_path, capsys):
+    """A friction file whose levels pass the file's bounds but are far beyond the plant's: the
+    session runs, is found outside the regime (sims.regime) and writes no log."""
+    law = dict(GOOD_JOINT, F_p=9e4, F_n=9e4)
+    path = _friction(tmp_path, {"joints": [law]})
+    status, err, left = _run(tmp_path, _run_args("--friction", path, case="C"), capsys)
+    assert status == 2, err
+    assert "left the physical regime" in err and "friction file" in err
+    assert left == ["friction.json"]
+
+
+# -- the workflow's config, through Snakemake ------------------------------------------------------
+
+WORKFLOW_CASES = [
+    ("seeds-duplicate", ["seeds=[0,0]"], "seeds"),
+    ("cases-duplicate", ["cases=[NC,NC,PD]"], "cases"),
+    ("window-beyond-beat", ["experiment={n_cycles: 30, window_s: 2.0}"], "experiment.window_s"),
+    ("figure-beyond-session", ["figures={fig06_first_window: 100}"], "figures.fig06_first_window"),
+    ("period-nan", ["control_period_s=.nan"], "control_period_s"),
+    ("results-dir", ["results_dir=/"], "results_dir"),
+]
+
+
+@pytest.mark.parametrize(
+    ("config", "named"), [c[1:] for c in WORKFLOW_CASES], ids=[c[0] for c in WORKFLOW_CASES]
+)
+def test_the_workflow_refuses_a_bad_config_before_any_job(config, named):
+    cmd = [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", *config]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 2, done.stderr[-1500:]
+    errors = [line for line in done.stderr.splitlines() if line.startswith("error: ")]
+    assert len(errors) == 1 and named in errors[0], done.stderr[-1500:]
+
+
+def test_seeds_typed_on_the_command_line_are_accepted():
+    """Snakemake passes ``--config seeds=[1]`` as strings; the workflow reads them as integers."""
+    cmd = [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", "seeds=[1]"]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 0, done.stderr[-1500:]
+    assert "seed1.mcap" in done.stdout
+
+
+# -- logs handed to the analysis -------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def small_log(tmp_path_factory):
+    from sims.config import load
+    from sims.experiment import run_to_file
+
+    out = tmp_path_factory.mktemp("log") / "NC.mcap"
+    run_to_file("A", "NC", 0, load(None, ["experiment.n_cycles=1"]), out, show_progress=False)
+    return out
+
+
+@pytest.mark.parametrize("damage", ["truncated", "garbage", "empty", "missing", "directory"])
+def test_a_damaged_log_is_named_and_removed_for_a_rerun(tmp_path, small_log, damage):
+    from analysis.peaks import extract_file
+    from sims.log import LogError, damaged_logs_removed
+
+    path = tmp_path / "seed0.mcap"
+    data = small_log.read_bytes()
+    if damage == "truncated":
+        path.write_bytes(data[: len(data) // 2])
+    elif damage == "garbage":
+        path.write_bytes(b"\x89MCAP0\r\n" + bytes(range(256)) * 40)
+    elif damage == "empty":
+        path.write_bytes(b"")
+    elif damage == "directory":
+        path.mkdir()
+    with pytest.raises(LogError, match=str(path)) as caught, damaged_logs_removed():
+        extract_file(path, 1.5)
+    if damage in ("truncated", "garbage", "empty"):
+        assert "damaged" in str(caught.value) and "run the workflow again" in str(caught.value)
+        assert not path.exists()
+
+
+# -- nothing half-written --------------------------------------------------------------------------
+
+
+def _run_until_writing(tmp_path, sig):
+    """Start a session and send ``sig`` once its log's temporary file appears."""
+    out = tmp_path / "x.mcap"
+    cmd = [sys.executable, "-m", "sims", "run", "--setup", "A", "--case", "NC", "--out", str(out)]
+    cmd += ["--set", "experiment.n_cycles=30", "--quiet"]
+    proc = subprocess.Popen(cmd, stderr=subprocess.PIPE)
+    deadline = time.monotonic() + 60
+    while not list(tmp_path.glob(".x.mcap.*.tmp")):
+        assert proc.poll() is None and time.monotonic() < deadline, "the run ended before writing"
+        time.sleep(0.002)
+    proc.send_signal(sig)
+    proc.wait(timeout=30)
+    return out, proc.returncode
+
+
+def test_sigterm_during_the_write_leaves_nothing(tmp_path):
+    _, status = _run_until_writing(tmp_path, signal.SIGTERM)
+    assert status != 0
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_killed_write_is_cleared_by_the_next_run(tmp_path):
+    out, status = _run_until_writing(tmp_path, signal.SIGKILL)
+    assert status == -signal.SIGKILL
+    assert not out.exists()
+    from sims.config import load
+    from sims.experiment import run_to_file
+
+    run_to_file("A", "NC", 0, load(None, ["experiment.n_cycles=1"]), out, show_progress=False)
+    assert [p.name for p in tmp_path.iterdir()] == ["x.mcap"]
+
+
+def test_every_output_goes_through_the_atomic_writer():
+    """No writer in the package or the workflow scripts bypasses sims.files (which writes to a
+    temporary and renames)."""
+    import re
+
+    writes = re.compile(r"\.to_csv\((?!tmp)|\.savefig\((?!tmp)|open\([^)]*[\"'][wa]|json\.dump\(")
+    sources = [*ROOT.glob("sims/*.py"), *ROOT.glob("analysis/**/*.py")]
+    sources += ROOT.glob("workflow/scripts/*.py")
+    offenders = [
+        f"{path.relative_to(ROOT)}: {line.strip()}"
+        for path in sources
+        if path.name != "files.py"
+        for line in path.read_text().splitlines()
+        if writes.search(line)
+    ]
+    assert offenders == []
