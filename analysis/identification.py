@@ -7,29 +7,16 @@ from collections.abc import Mapping
 import numpy as np
 import pandas as pd
 
-from sims.compensator import FrictionLaw, PiecewiseLinear
+from sims.compensator import FrictionLaw
 
 __all__ = ["compare_to_truth", "true_laws"]
 
 
 def true_laws(config: Mapping, setup: str) -> tuple[FrictionLaw, ...]:
     """The plant's friction as eq. (1) sees it from the actuator, per joint."""
-    from sims.experiment import setup_a_params, setup_b_params
+    from sims.params import true_friction_laws
 
-    if setup == "A":
-        p = setup_a_params(config)
-        return (
-            FrictionLaw(
-                p.friction_positive_n,
-                p.friction_negative_n,
-                PiecewiseLinear.linear(p.viscous_friction_n_s_per_m),
-            ),
-        )
-    p = setup_b_params(config)
-    return tuple(
-        FrictionLaw(f, f, PiecewiseLinear.linear(c))
-        for f, c in zip(p.friction_nm, p.viscous_friction_nm_s_per_rad, strict=True)
-    )
+    return true_friction_laws(config, setup)
 
 
 def compare_to_truth(

@@ -1,0 +1,34 @@
+"""The simulations: plants, controller, experimenter, sessions and their logs.
+
+Layout (one room per job):
+
+- :mod:`sims.compensator` — the paper's algorithms (standard library only);
+- :mod:`sims.controller` — what runs on the device's controller: compensator, gravity
+  compensation, joint locks; sees only encoder readings;
+- :mod:`sims.plants` — the devices in PyBullet behind one interface
+  (:class:`sims.plants.base.Plant`), their URDFs in ``sims/plants/models``;
+- :mod:`sims.hand` — the simulated experimenter;
+- :mod:`sims.params` — config → parameter objects, the experiment as data (the only reader of
+  config sections);
+- :mod:`sims.sessions` — one session builder per setup; :mod:`sims.loop` — the closed loop;
+- :mod:`sims.experiment` — a run from config to log; :mod:`sims.identify` — Sec. 2.2–2.3;
+- :mod:`sims.log`, :mod:`sims.files`, :mod:`sims.config`, :mod:`sims.regime` — logs, atomic
+  outputs, configuration and its checks.
+
+**The public API that** :mod:`analysis` **may use** (and nothing else of sims; a test checks it):
+``sims.log`` (``read_log``, ``to_frame``, ``LogError``, ``damaged_logs_removed``), ``sims.files``
+(``write_csv``, ``write_text``, ``atomic_path``, ``start_job``), ``sims.compensator`` (the
+algorithms), ``sims.identify.laws_from_json``, ``sims.params.true_friction_laws`` and
+``sims.experiment.run``, ``sims.config.load``. sims never imports analysis.
+"""
+
+#: Modules and names of sims that analysis may import (tests/test_architecture.py).
+PUBLIC_FOR_ANALYSIS = {
+    "sims.log": {"read_log", "to_frame", "LogError", "damaged_logs_removed"},
+    "sims.files": {"write_csv", "write_text", "atomic_path", "start_job"},
+    "sims.compensator": {"AlgFC", "CompensatorSettings", "FrictionLaw", "PiecewiseLinear"},
+    "sims.identify": {"laws_from_json"},
+    "sims.params": {"true_friction_laws"},
+    "sims.experiment": {"run"},
+    "sims.config": {"load"},
+}

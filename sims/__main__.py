@@ -14,10 +14,11 @@ import sys
 from pathlib import Path
 
 from sims.compensator import CASES
-from sims.config import ConfigError, load
-from sims.files import OutputError, check_output_path, exit_on_sigterm
+from sims.config import load
+from sims.errors import UserError
+from sims.files import check_output_path, exit_on_sigterm
 
-#: The setups and experiments the CLI offers (sims.experiment.EXPERIMENTS holds their builders).
+#: The setups and experiments the CLI offers (sims.sessions holds their builders; a test checks).
 SETUPS = ("A", "B")
 EXPERIMENTS = ("sec5", "sec6")
 
@@ -132,7 +133,7 @@ def main(argv: list[str] | None = None) -> int:
             write_identified(args.setup, load(args.config, args.overrides), args.out, args.pairs)
             return 0
         _run(args)
-    except (ConfigError, OutputError) as e:
+    except UserError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     return 0

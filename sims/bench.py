@@ -1,6 +1,8 @@
-"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b,convergence}``.
+"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b}``.
 
-Each prints its figures in one run; none of them is a test (timings vary with the machine).
+Each prints its figures in one run; none of them is a test (timings vary with the machine). The
+physics step's convergence table, which needs the analysis' peaks, is
+``python -m analysis.convergence --setup A`` (sims never imports analysis).
 """
 
 from __future__ import annotations
@@ -9,10 +11,6 @@ import argparse
 import math
 import time
 from collections.abc import Callable
-from typing import TYPE_CHECKING
-
-if TYPE_CHECKING:
-    import pandas as pd
 
 
 def _per_call_us(fn: Callable[[int], object], n: int, repeats: int = 5) -> float:
@@ -70,8 +68,10 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
     import pybullet as pb
 
     from sims.config import load
-    from sims.experiment import EXPERIMENTS, experimenter_params, run
+    from sims.experiment import run
     from sims.log import write_log
+    from sims.params import experimenter_params
+    from sims.sessions import build_session
 
     # The plant's true friction: where the compensator's friction comes from costs nothing a step.
     config = load(config_path, [f"setup_{setup.lower()}.compensator.friction_source=truth"])
@@ -84,7 +84,7 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
         write_log(f"{tmp}/bench.mcap", log.config, log.time_s, log.topics)
         log_s = time.perf_counter() - t0
     # The bare reference: the same plant, built as the run builds it, stepped with no loop around.
-    session = EXPERIMENTS[setup, "sec5"](config, "PD", 0)
+    session = build_session(config, setup, "sec5", "PD", 0)
     plant = session.plant
     n_steps = len(log.time_s) * plant.params.physics_substeps
     step, cid = pb.stepSimulation, plant.client
@@ -92,7 +92,7 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
     for _ in range(n_steps):
         step(physicsClientId=cid)
     bare_s = time.perf_counter() - t0
-    plant.close()
+    session.close()
     print(f"Setup {setup}, case PD, {simulated_s:.1f} s simulated, {n_steps} physics steps")
     print(
         f"  closed-loop run:         {loop_s:6.2f} s wall "
@@ -103,75 +103,16 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
     print(f"  run + log:               {loop_s + log_s:6.2f} s")
 
 
-def convergence_table(
-    config: dict, cases: list[str], substeps: int, setup: str = "A"
-) -> pd.DataFrame:
-    """Mean peak forces of every case at ``substeps`` and ``2 substeps`` physics steps a tick.
-
-    Stick-slip with quantised feedback is chaotic: any perturbation, a smaller step among them,
-    changes the trajectory window by window. So the step is judged statistically: per case and
-    direction, the change of the mean peak, and Welch's p between the two samples of windows.
-    """
-    import copy
-
-    import pandas as pd
-    from scipy import stats
-
-    from analysis.peaks import extract
-    from sims.experiment import run
-    from sims.log import to_frame
-
-    rows = []
-    for case in cases:
-        samples = {}
-        for n in (substeps, 2 * substeps):
-            cfg = copy.deepcopy(config)
-            cfg[f"setup_{setup.lower()}"]["plant"]["physics_substeps"] = n
-            log = run(setup, case, 0, cfg)
-            frames = {k: to_frame(log.time_s, v) for k, v in log.topics.items()}
-            samples[n] = extract(log.config, frames, cfg["experiment"]["window_s"])
-        for direction in sorted(set(samples[substeps]["direction"])):
-            a, b = (
-                samples[n].loc[samples[n]["direction"] == direction, "peak_force_n"].to_numpy()
-                for n in (substeps, 2 * substeps)
-            )
-            rows.append(
-                {
-                    "case": case,
-                    "direction": direction,
-                    f"mean_{substeps}": a.mean(),
-                    f"mean_{2 * substeps}": b.mean(),
-                    "change_pct": 100 * (b.mean() - a.mean()) / a.mean(),
-                    "p_welch": stats.ttest_ind(a, b, equal_var=False).pvalue,
-                }
-            )
-    return pd.DataFrame(rows)
-
-
-def bench_convergence(setup: str, config_path: str | None = None) -> None:
-    """Print the convergence table of the physics step (one setup, all Sec. 5 cases)."""
-    from sims.config import load
-
-    config = load(config_path, [f"setup_{setup.lower()}.compensator.friction_source=truth"])
-    n = config[f"setup_{setup.lower()}"]["plant"]["physics_substeps"]
-    table = convergence_table(config, ["NC", "C", "CD", "P", "PD"], n, setup)
-    print(f"Setup {setup}: mean peak force with {n} and {2 * n} physics steps per 1 ms tick")
-    print(table.to_string(index=False, float_format=lambda x: f"{x:.3g}"))
-
-
 def main(argv: list[str] | None = None) -> None:
     """Entry point of ``python -m sims.bench``."""
     parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
-    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b", "convergence"])
+    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b"])
     parser.add_argument("--config", default=None, help="config file (default: the workflow's)")
-    parser.add_argument("--setup", default="A", choices=["A", "B"], help="for convergence")
     args = parser.parse_args(argv)
     if args.what == "compensator":
         bench_compensator()
-    elif args.what in ("setup-a", "setup-b"):
+    else:
         bench_setup(args.what[-1].upper(), args.config)
-    elif args.what == "convergence":
-        bench_convergence(args.setup, args.config)
 
 
 if __name__ == "__main__":

@@ -16,6 +16,8 @@ from typing import Any
 import jsonschema
 import yaml
 
+from sims.errors import UserError
+
 ROOT = Path(__file__).resolve().parents[1]
 DEFAULT_CONFIG = ROOT / "workflow" / "config" / "default.yaml"
 SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
@@ -26,7 +28,7 @@ SCHEMA = ROOT / "workflow" / "schemas" / "config.schema.yaml"
 MAX_TICKS = 2.0e6
 
 
-class ConfigError(ValueError):
+class ConfigError(UserError):
     """A configuration that does not satisfy the schema; the message names the key."""
 
 

@@ -18,6 +18,8 @@ import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
+from sims.errors import UserError
+
 __all__ = [
     "OutputError",
     "atomic_path",
@@ -29,7 +31,7 @@ __all__ = [
 ]
 
 
-class OutputError(ValueError):
+class OutputError(UserError):
     """An output path that cannot be written; the message names it."""
 
 
@@ -121,14 +123,10 @@ def start_job(log_path: str | os.PathLike) -> None:
     file) as one line ``error: …`` instead of a traceback."""
     sys.stderr = open(log_path, "w")  # noqa: SIM115 (stays open for the job's lifetime)
     exit_on_sigterm()
-    from sims.config import ConfigError
-    from sims.log import LogError
-
-    plain = (ConfigError, LogError, OutputError)
     default = sys.excepthook
 
     def hook(kind, value, tb):
-        if isinstance(value, plain):
+        if isinstance(value, UserError):
             print(f"error: {value}", file=sys.stderr)
             sys.stderr.flush()
         else:

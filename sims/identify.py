@@ -24,8 +24,6 @@ import pandas as pd
 
 from sims.compensator import FrictionLaw, PiecewiseLinear
 from sims.files import write_csv, write_text
-from sims.setup_a import SetupA
-from sims.setup_b import SetupB
 
 __all__ = [
     "fit_friction_law",
@@ -38,19 +36,12 @@ __all__ = [
 ]
 
 
-def _plant(setup: str, config: Mapping):
-    from sims.experiment import setup_a_params, setup_b_params
+def _device(setup: str, config: Mapping):
+    """The plant at rest (Setup B at the square's first corner) and its gravity compensation."""
+    from sims.sessions import controller_of, start_device
 
-    if setup == "A":
-        return SetupA(setup_a_params(config))
-    plant = SetupB(setup_b_params(config))
-    q0 = plant.inverse_kinematics(
-        config["setup_b"]["experiment"]["first_corner_m"],
-        config["setup_b"]["experiment"]["initial_guess_rad"],
-    )
-    plant.reset(q0)
-    plant.preload_gravity()
-    return plant
+    device = start_device(config, setup)
+    return device, controller_of(device, None)
 
 
 def ramp_test(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
@@ -63,33 +54,56 @@ def ramp_test(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
     r = config["identification"]["ramp"]
     rate = r["rate_a_n_per_s"] if setup == "A" else r["rate_b_nm_per_s"]
     T = config["control_period_s"]
-    plant = _plant(setup, config)
+    device, controller = _device(setup, config)
+    plant = device.plant
     try:
         p0 = plant.encoder_reading()
         rows, moved_at = [], None
         limit = int(r["max_duration_s"] / T)
+        res = plant.encoder_resolution[joint]
         for k in range(limit):
             force = rate * k * T
             p = plant.encoder_reading()
             u = [0.0] * plant.n_joints
             u[joint] = force
-            u = plant.actuation(u, p)
+            u = controller.command(u, p)
             rows.append((k * T, force, p[joint] - p0[joint]))
             plant.apply(u, [0.0] * plant.n_axes)
-            res = _resolution(plant, joint)
             if moved_at is None and abs(p[joint] - p0[joint]) > 2000 * res:
                 moved_at = k
             if moved_at is not None and k > moved_at + round(0.05 / T):
                 break
     finally:
-        plant.close()
+        device.close()
     return pd.DataFrame(rows, columns=["time_s", "actuator_force", "encoder_displacement"])
 
 
-def _resolution(plant, joint: int) -> float:
-    if isinstance(plant, SetupA):
-        return plant.params.encoder_resolution_m
-    return plant.params.encoder_resolution_rad[joint]
+def _velocity_peak_pairs(times, pos, cmd, frequency, n_cycles, half, T, joint) -> list[dict]:
+    """The (velocity, force) pairs of one frequency's cycles: one positive and one negative
+    velocity peak a cycle, found where the measured velocity is extreme (there the acceleration,
+    and with it the inertia, vanishes); the first cycle is skipped (transient). The velocity is
+    the encoder's over the peak window (a centred difference of 2·half ticks), the force the
+    command's mean over the same window."""
+    vel = np.full_like(pos, np.nan)
+    vel[half:-half] = (pos[2 * half :] - pos[: -2 * half]) / (2 * half * T)
+    pairs = []
+    for m in range(1, n_cycles):
+        for sign, phase in ((+1, 0.0), (-1, 0.5)):
+            centre = (m + phase) / frequency
+            sel = np.flatnonzero(np.abs(times - centre) < 0.25 / frequency)
+            sel = sel[np.isfinite(vel[sel])]
+            i = sel[np.argmax(sign * vel[sel])]
+            pairs.append(
+                {
+                    "joint": joint,
+                    "frequency_hz": frequency,
+                    "cycle": m,
+                    "direction": sign,
+                    "velocity": float(vel[i]),
+                    "force": float(cmd[i - half : i + half + 1].mean()),
+                }
+            )
+    return pairs
 
 
 def identify(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
@@ -103,7 +117,8 @@ def identify(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
     amplitude = s["amplitude"][joint] if isinstance(s["amplitude"], list) else s["amplitude"]
     kp, kd = s["position_gain"], s["velocity_gain"]
     half = max(1, round(c["peak_window_s"] / T / 2))
-    plant = _plant(setup, config)
+    device, controller = _device(setup, config)
+    plant = device.plant
     pairs = []
     try:
         p_start = plant.encoder_reading()
@@ -122,37 +137,17 @@ def identify(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
                 p = plant.encoder_reading()
                 v = [(p[j] - p_prev[j]) / T for j in range(plant.n_joints)]
                 f = [kp * (ref[j] - p[j]) + kd * (vref[j] - v[j]) for j in range(plant.n_joints)]
-                u = plant.actuation(f, p)
+                u = controller.command(f, p)
                 times.append(t)
                 pos.append(p[joint])
                 cmd.append(f[joint])  # the force beyond the controller's gravity compensation
                 plant.apply(u, [0.0] * plant.n_axes)
                 p_prev = p
-            times, pos, cmd = np.array(times), np.array(pos), np.array(cmd)
-            # the encoder's velocity over the peak window (a centred difference of 2·half ticks)
-            vel = np.full_like(pos, np.nan)
-            vel[half:-half] = (pos[2 * half :] - pos[: -2 * half]) / (2 * half * T)
-            # one positive and one negative velocity peak a cycle, found where the measured
-            # velocity is extreme (there the acceleration, and with it the inertia, vanishes);
-            # the first cycle is skipped (transient)
-            for m in range(1, n_cycles):
-                for sign, phase in ((+1, 0.0), (-1, 0.5)):
-                    centre = (m + phase) / frequency
-                    sel = np.flatnonzero(np.abs(times - centre) < 0.25 / frequency)
-                    sel = sel[np.isfinite(vel[sel])]
-                    i = sel[np.argmax(sign * vel[sel])]
-                    pairs.append(
-                        {
-                            "joint": joint,
-                            "frequency_hz": frequency,
-                            "cycle": m,
-                            "direction": sign,
-                            "velocity": float(vel[i]),
-                            "force": float(cmd[i - half : i + half + 1].mean()),
-                        }
-                    )
+            pairs += _velocity_peak_pairs(
+                np.array(times), np.array(pos), np.array(cmd), frequency, n_cycles, half, T, joint
+            )
     finally:
-        plant.close()
+        device.close()
     return pd.DataFrame(pairs)
 
 

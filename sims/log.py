@@ -36,6 +36,7 @@ import numpy as np
 import pandas as pd
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 
+from sims.errors import UserError
 from sims.files import atomic_path
 
 PACKAGE = "fcrepro"
@@ -193,14 +194,15 @@ def to_frame(time_s: np.ndarray, columns: Mapping[str, np.ndarray]) -> pd.DataFr
     return pd.DataFrame(out, index=pd.Index(np.asarray(time_s), name="time_s"))
 
 
-def _message_class(schema_name: str, schema_data: bytes):
+def message_class(schema_name: str, schema_data: bytes):
+    """The protobuf message class of a schema embedded in a log (a FileDescriptorSet)."""
     pool = descriptor_pool.DescriptorPool()
     for f in descriptor_pb2.FileDescriptorSet.FromString(schema_data).file:
         pool.Add(f)
     return message_factory.GetMessageClass(pool.FindMessageTypeByName(schema_name))
 
 
-class LogError(ValueError):
+class LogError(UserError):
     """A log that cannot be read: missing, damaged (truncated, corrupt) or of another package
     version. ``path`` names the file."""
 
@@ -292,7 +294,7 @@ def _read_log(
 
 
 def _decode(topic: str, datas: list[bytes], log_ns: np.ndarray, name: str, data: bytes):
-    cls = _message_class(name, data)
+    cls = message_class(name, data)
     logged = [f.name for f in cls.DESCRIPTOR.fields]
     expected = [field for field, _ in TOPICS[topic][1]]
     if logged != expected:

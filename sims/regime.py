@@ -32,6 +32,8 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from sims.errors import UserError
+
 __all__ = [
     "FORCE_LIMIT",
     "MAX_DAMPING_STEP",
@@ -48,7 +50,7 @@ VELOCITY_CAP = 100.0
 FORCE_LIMIT = 1.0e5
 
 
-class RegimeError(ValueError):
+class RegimeError(UserError):
     """A configuration or a session outside the regime the simulation represents."""
 
 

@@ -6,8 +6,8 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from sims.config import load
-from sims.experiment import experimenter_params
 from sims.hand import Experimenter, minimum_jerk, plan_session
+from sims.params import experimenter_params
 
 
 def test_minimum_jerk_known_values():

@@ -84,7 +84,7 @@ def test_hold_metrics_known_answers():
 
 def test_locked_joints_hold_and_pass_the_free_joint():
     from sims.compensator import NoCompensation
-    from sims.experiment import LockedJoints
+    from sims.controller import LockedJoints
 
     comp = LockedJoints(NoCompensation(1, 1e-3), 3, 0, 5000.0, 20.0, 1e-3)
     comp.reset([0.1, 0.2, 0.3])

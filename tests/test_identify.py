@@ -6,8 +6,9 @@ import pytest
 
 from sims.compensator import FrictionLaw, PiecewiseLinear
 from sims.config import load
-from sims.experiment import run, setup_a_params, setup_b_params
+from sims.experiment import run
 from sims.identify import fit_friction_law, identify, law_to_json, ramp_test
+from sims.params import setup_a_params, setup_b_params
 
 
 def phi_error_fraction(law: FrictionLaw, truth: FrictionLaw, v_max: float) -> float:

@@ -11,9 +11,10 @@ from conftest import assert_identical_logs
 from mcap.reader import make_reader
 
 from sims.config import ConfigError, load
-from sims.experiment import run, run_to_file, setup_a_params
-from sims.log import TOPICS, _message_class, read_log
-from sims.setup_a import SetupA
+from sims.experiment import run, run_to_file
+from sims.log import TOPICS, message_class, read_log
+from sims.params import setup_a_params
+from sims.plants.setup_a import SetupA
 
 
 @pytest.fixture(scope="module")
@@ -151,7 +152,7 @@ def test_log_is_valid_mcap_with_every_topic(tmp_path):
             assert counts[cid] == (1 if channel.topic == "/config" else n_ticks)
         # protobuf itself decodes a message the way read_log does
         schema, channel, message = next(reader.iter_messages(topics=["/compensator"]))
-        decoded = _message_class(schema.name, schema.data).FromString(message.data)
+        decoded = message_class(schema.name, schema.data).FromString(message.data)
     config, frames = read_log(out)
     assert config["setup"] == "A" and config["case"] == "C" and config["seed"] == 0
     assert list(frames["/compensator"].iloc[0][["f", "static"]]) == [
@@ -248,7 +249,7 @@ def test_halving_the_physics_step_does_not_change_the_peaks():
     """The chosen step (4 substeps, 0.25 ms): halving it changes no case's mean peak force
     significantly (Welch p > 0.01 over 30 windows a direction), and the uncompensated case,
     which is not chaotic, by less than 1 %."""
-    from sims.bench import convergence_table
+    from analysis.convergence import convergence_table
 
     table = convergence_table(load(None, TRUTH), ["NC", "C", "CD", "P", "PD"], 4)
     assert (table["p_welch"] > 0.01).all(), table
@@ -259,12 +260,12 @@ def test_halving_the_physics_step_does_not_change_the_peaks():
 def test_static_state_stable_with_end_effector_held(params, case):
     """K < K_b: with the end-effector stuck, the compensator's negative-spring feedback on the motor
     mass (net K_b − K > 0) leaves the static state stable: a kick settles and f stops changing."""
-    from sims.experiment import setup_a_compensator
+    from sims.params import compensator
 
     plant = SetupA(params)
     try:
         plant.set_coulomb_friction(1e4)
-        comp = setup_a_compensator(load(None, TRUTH), params, case)
+        comp = compensator(load(None, TRUTH), "A", case)
         plant.reset(12e-6, 0.0)
         comp.reset([0.0])
         fs, static = [], []

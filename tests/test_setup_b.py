@@ -8,8 +8,10 @@ import pytest
 from conftest import assert_identical_logs
 
 from sims.config import load
-from sims.experiment import run, run_to_file, setup_b_params
-from sims.setup_b import LINK_JOINTS, SetupB
+from sims.controller import ArmModel
+from sims.experiment import run, run_to_file
+from sims.params import setup_b_params
+from sims.plants.setup_b import LINK_JOINTS, SetupB
 
 POSE = [0.0, 0.8, 1.5]  # rad: elbow up, the experiment's posture
 
@@ -84,12 +86,12 @@ def test_joint_mode_frequency(params, i):
     assert measured_hz == pytest.approx(expected_hz, rel=0.03)
 
 
-def hold(plant, seconds, compensate):
+def hold(plant, model, seconds, compensate):
     res = plant.params.encoder_resolution_rad
     q0 = plant.link_angles_rad()
     for _ in range(round(seconds / plant.params.control_period_s)):
         p = plant.encoder_rad()
-        u = plant.actuation([0.0, 0.0, 0.0], p) if compensate else [0.0, 0.0, 0.0]
+        u = model.gravity_torque_nm(p) if compensate else [0.0, 0.0, 0.0]
         plant.advance(u, [0.0, 0.0, 0.0])
     drift = np.abs(np.subtract(plant.link_angles_rad(), q0))
     return drift / np.array(res)
@@ -98,16 +100,17 @@ def hold(plant, seconds, compensate):
 def test_gravity_compensation_holds_the_arm(params):
     """With no hand, gravity compensation from the encoders holds the arm: every link drifts by
     less than one encoder count (link side) over 5 s. Without it the arm sags (the check bites)."""
-    plant = SetupB(params)
+    plant, model = SetupB(params), ArmModel(params)
     try:
         plant.reset(POSE)
-        plant.preload_gravity()
-        assert np.all(hold(plant, 5.0, compensate=True) < 1.0)
+        plant.preload_springs(model.gravity_torque_nm(plant.link_angles_rad()))
+        assert np.all(hold(plant, model, 5.0, compensate=True) < 1.0)
         plant.reset(POSE)
-        plant.preload_gravity()
-        assert np.any(hold(plant, 1.0, compensate=False) > 1.0)
+        plant.preload_springs(model.gravity_torque_nm(plant.link_angles_rad()))
+        assert np.any(hold(plant, model, 1.0, compensate=False) > 1.0)
     finally:
         plant.close()
+        model.close()
 
 
 def test_encoder_resolution(params):
@@ -131,7 +134,9 @@ def test_reflected_inertia_and_links(params):
             inertia = pb.getDynamicsInfo(plant.body, joint, physicsClientId=plant.client)[2]
             assert inertia[2] == pytest.approx(expected)  # N² J_m about the spin axis, loaded
         assert LINK_JOINTS == (0, 1, 2)
-        q = plant.inverse_kinematics([0.40, 0.0, 0.30], POSE)
+        model = ArmModel(params)
+        q = model.inverse_kinematics([0.40, 0.0, 0.30], POSE)
+        model.close()
         assert 0 < q[1] < q[2]  # elbow up
     finally:
         plant.close()

@@ -212,7 +212,7 @@ properties:
     required: [plant, compensator, sec6, experiment]
     properties:
       plant:
-        description: The plant's physical parameters (sims.setup_a.SetupAParams).
+        description: The plant's physical parameters (sims.plants.setup_a.SetupAParams).
         type: object
         additionalProperties: false
         required:
@@ -347,7 +347,7 @@ properties:
     required: [plant, compensator, sec6, experiment]
     properties:
       plant:
-        description: The plant's physical parameters (sims.setup_b.SetupBParams); lists are per joint.
+        description: The plant's physical parameters (sims.plants.setup_b.SetupBParams); lists are per joint.
         type: object
         additionalProperties: false
         required:

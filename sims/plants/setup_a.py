@@ -21,7 +21,9 @@ from importlib import resources
 import pybullet as pb
 
 from sims.checks import require_positive
+from sims.compensator import FrictionLaw, PiecewiseLinear
 from sims.config import ConfigError
+from sims.plants.base import Truth
 
 MOTOR_JOINT = 0
 END_EFFECTOR_JOINT = 1
@@ -125,6 +127,16 @@ class SetupAParams:
         """The PyBullet step: the control period over the number of substeps."""
         return self.control_period_s / self.physics_substeps
 
+    def friction_laws(self) -> tuple[FrictionLaw]:
+        """F_p, F_n and the straight Φ(v) = c v of the end-effector (eq. 1), seen from the
+        actuator: the plant's true friction (the only place it is built)."""
+        law = FrictionLaw(
+            self.friction_positive_n,
+            self.friction_negative_n,
+            PiecewiseLinear.linear(self.viscous_friction_n_s_per_m),
+        )
+        return (law,)
+
 
 class SetupA:
     """Setup A in its own PyBullet client (DIRECT mode).
@@ -144,7 +156,7 @@ class SetupA:
         self.params = params
         self.client = pb.connect(pb.DIRECT)
         cid = self.client
-        urdf = resources.files("sims") / "models" / "setup_a.urdf"
+        urdf = resources.files("sims.plants") / "models" / "setup_a.urdf"
         with resources.as_file(urdf) as path:
             self.body = pb.loadURDF(
                 str(path),
@@ -282,25 +294,30 @@ class SetupA:
         _, ve, _, motor = self._state[1]
         return motor - self.params.viscous_friction_n_s_per_m * ve
 
-    # -- the closed loop's interface (sims.experiment) -------------------------------------------
+    # -- the Plant interface (sims.plants.base) ---------------------------------------------------
     n_axes = 1
+
+    @property
+    def encoder_resolution(self) -> tuple[float]:
+        """One count at the end-effector (m)."""
+        return (self._res,)
 
     def encoder_reading(self) -> list[float]:
         """The encoder, as a one-joint list."""
         return [self.encoder_m()]
-
-    def actuation(self, f: list[float], p: list[float]) -> list[float]:
-        """The actuator force is the compensator's (no gravity acts along the motor's axis)."""
-        return f
 
     def grip_state(self) -> tuple[list[float], list[float]]:
         """The grip's (end-effector's) position and velocity along the stage."""
         s = self._state[1]
         return [s[0]], [s[1]]
 
-    def truth(self) -> tuple[list[float], list[float], list[float]]:
+    def truth(self) -> Truth:
         """Belt force, friction force and (unquantised) motor position."""
-        return [self.belt_force_n()], [self.friction_force_n()], [self.motor_position_m()]
+        return Truth([self.belt_force_n()], [self.friction_force_n()], [self.motor_position_m()])
+
+    def friction_laws(self) -> tuple[FrictionLaw]:
+        """The plant's true friction (eq. 1), :meth:`SetupAParams.friction_laws`."""
+        return self.params.friction_laws()
 
     def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
         """Advance one control period with this actuator force and this force at the grip."""

@@ -4,9 +4,9 @@ Each joint is elastic: a motor rotor carrying its reflected inertia N² J_m and 
 axis, coupled by a torsional spring-damper (the harmonic drive) applied every physics step. Friction
 sits on the link side and is realised by the engine: a velocity motor with target 0 and maximum
 torque F_c per link joint (Coulomb, F_p = F_n as Sec. 5.2) plus the joint damping c (a straight,
-symmetric Φ). Gravity acts; the controller adds gravity compensation computed from the encoders with
-its own copy of the arm's model (a second PyBullet client), as an industrial controller does. The
-hand's force acts at the grip, in the base frame.
+symmetric Φ). Gravity acts; the controller (:mod:`sims.controller`) adds gravity compensation
+computed from the encoders with its own copy of the arm's model, as an industrial controller does.
+The hand's force acts at the grip, in the base frame.
 
 Angles are on the link side in rad (the rotor's coordinate is θ_m / N), torques in N·m.
 """
@@ -21,7 +21,8 @@ import numpy as np
 import pybullet as pb
 
 from sims.checks import require_positive
-from sims.config import ConfigError
+from sims.compensator import FrictionLaw, PiecewiseLinear
+from sims.plants.base import Truth
 
 LINK_JOINTS = (0, 1, 2)
 GRIP_LINK = 3
@@ -85,9 +86,18 @@ class SetupBParams:
         """The PyBullet step: the control period over the number of substeps."""
         return self.control_period_s / self.physics_substeps
 
+    def friction_laws(self) -> tuple[FrictionLaw, ...]:
+        """F_p = F_n and the straight Φ(ω) = c ω of each link (eq. 1): the plant's true friction
+        (the only place it is built)."""
+        return tuple(
+            FrictionLaw(f, f, PiecewiseLinear.linear(c))
+            for f, c in zip(self.friction_nm, self.viscous_friction_nm_s_per_rad, strict=True)
+        )
 
-def _load(client: int) -> int:
-    urdf = resources.files("sims") / "models" / "setup_b.urdf"
+
+def load_arm(client: int) -> int:
+    """Load the arm's URDF into a physics client; returns its body id."""
+    urdf = resources.files("sims.plants") / "models" / "setup_b.urdf"
     with resources.as_file(urdf) as path:
         return pb.loadURDF(
             str(path),
@@ -97,7 +107,8 @@ def _load(client: int) -> int:
         )
 
 
-def _set_rotor_inertias(body: int, client: int, inertias: tuple[float, ...]) -> None:
+def set_rotor_inertias(body: int, client: int, inertias: tuple[float, ...]) -> None:
+    """Give each rotor body its reflected inertia N² J_m about its spin axis."""
     for joint, inertia in zip(ROTOR_JOINTS, inertias, strict=True):
         # The spin axis carries N² J_m; the two others half of it each, the least that keeps the
         # triangle inequality (they never turn: each rotor spins about its own fixed axis).
@@ -109,9 +120,24 @@ def _set_rotor_inertias(body: int, client: int, inertias: tuple[float, ...]) -> 
         )
 
 
+def prepare_arm(body: int, client: int, params: SetupBParams) -> None:
+    """Gravity, the rotors' reflected inertias and no default damping: the arm as both the plant
+    and the controller's model of it (:class:`sims.controller.ArmModel`) have it."""
+    pb.setGravity(0.0, 0.0, -params.gravity_m_per_s2, physicsClientId=client)
+    set_rotor_inertias(body, client, params.reflected_inertia_kg_m2)
+    for joint in (*LINK_JOINTS, *ROTOR_JOINTS):
+        pb.changeDynamics(
+            body,
+            joint,
+            linearDamping=0.0,
+            angularDamping=0.0,
+            jointDamping=0.0,
+            physicsClientId=client,
+        )
+
+
 class SetupB:
-    """Setup B in its own PyBullet client (DIRECT mode), with a second client as the controller's
-    model for gravity compensation.
+    """Setup B in its own PyBullet client (DIRECT mode).
 
     Parameters
     ----------
@@ -128,23 +154,9 @@ class SetupB:
     def __init__(self, params: SetupBParams, extra_grip_mass_kg: float = 0.0) -> None:
         self.params = params
         self.client = pb.connect(pb.DIRECT)
-        self.model_client = pb.connect(pb.DIRECT)
         cid = self.client
-        self.body = _load(cid)
-        self.model = _load(self.model_client)
-        g = params.gravity_m_per_s2
-        for client, body in ((cid, self.body), (self.model_client, self.model)):
-            pb.setGravity(0.0, 0.0, -g, physicsClientId=client)
-            _set_rotor_inertias(body, client, params.reflected_inertia_kg_m2)
-            for joint in (*LINK_JOINTS, *ROTOR_JOINTS):
-                pb.changeDynamics(
-                    body,
-                    joint,
-                    linearDamping=0.0,
-                    angularDamping=0.0,
-                    jointDamping=0.0,
-                    physicsClientId=client,
-                )
+        self.body = load_arm(cid)
+        prepare_arm(self.body, cid, params)
         pb.setTimeStep(params.physics_time_step_s, physicsClientId=cid)
         # The three friction motors are coupled through the arm's mass matrix; with Bullet's
         # default single inner iteration they leave a residual velocity that lets a held arm creep
@@ -168,7 +180,6 @@ class SetupB:
         self._k = list(params.joint_stiffness_nm_per_rad)
         self._res = params.encoder_resolution_rad
         self._substeps = params.physics_substeps
-        self._zero6 = [0.0] * 6
         self.reset((0.0, 0.0, 0.0))
 
     # -- configuration ---------------------------------------------------------------------------
@@ -220,61 +231,15 @@ class SetupB:
         # The drives' damping gives ζ to each joint's two-inertia mode at this pose.
         self._c = self._spring_damping()
 
-    def preload_gravity(self) -> None:
-        """Wind the springs so that they carry the arm's weight at the current link angles."""
+    def preload_springs(self, torques_nm: list[float]) -> None:
+        """Wind the springs so that they carry these link torques (the arm's weight, as the
+        controller's model computes it) at the current link angles."""
         q = [s[0] for s in self._state[:3]]
-        tau = self.gravity_torque_nm(q)
-        self.reset(q, [q[i] + tau[i] / self._k[i] for i in range(3)])
+        self.reset(q, [q[i] + torques_nm[i] / self._k[i] for i in range(3)])
 
     def close(self) -> None:
-        """Disconnect both physics clients."""
+        """Disconnect the physics client."""
         pb.disconnect(physicsClientId=self.client)
-        pb.disconnect(physicsClientId=self.model_client)
-
-    # -- the controller's model ------------------------------------------------------------------
-    def gravity_torque_nm(self, q: list[float]) -> list[float]:
-        """τ_g(q): the link-side torques that hold the arm still at link angles q (the model)."""
-        tau = pb.calculateInverseDynamics(
-            self.model, [*q, *q], self._zero6, self._zero6, physicsClientId=self.model_client
-        )
-        return list(tau[:3])
-
-    def inverse_kinematics(self, grip_position_m, guess_rad) -> list[float]:
-        """Link angles that put the grip at a base-frame position (the model's IK, checked)."""
-        c, m = self.model_client, self.model
-        for j, q in zip((*LINK_JOINTS, *ROTOR_JOINTS), (*guess_rad, *guess_rad), strict=True):
-            pb.resetJointState(m, j, q, physicsClientId=c)
-        q = pb.calculateInverseKinematics(
-            m,
-            GRIP_LINK,
-            list(grip_position_m),
-            maxNumIterations=1000,
-            residualThreshold=1e-12,
-            physicsClientId=c,
-        )[:3]
-        for j, qi in zip((*LINK_JOINTS, *ROTOR_JOINTS), (*q, *q), strict=True):
-            pb.resetJointState(m, j, qi, physicsClientId=c)
-        reached = pb.getLinkState(m, GRIP_LINK, computeForwardKinematics=1, physicsClientId=c)[0]
-        if np.linalg.norm(np.subtract(reached, grip_position_m)) > 1e-6:
-            where = ", ".join(f"{float(x):g}" for x in grip_position_m)
-            raise ConfigError(
-                f"grip position ({where}) m is out of the arm's reach (see "
-                "setup_b.experiment.first_corner_m, square_side_m and setup_b.sec6.points_m)"
-            )
-        return list(q)
-
-    def cartesian_inertia_kg(self, q: list[float]) -> np.ndarray:
-        """Λ = (J M⁻¹ Jᵀ)⁻¹ at the grip for link angles q, rotors moving with the links."""
-        c, m = self.model_client, self.model
-        q6 = [*q, *q]
-        mass = np.array(pb.calculateMassMatrix(m, q6, physicsClientId=c))
-        # A stiff transmission moves each rotor with its link: its inertia adds to the joint.
-        m3 = mass[:3, :3] + np.diag(np.diag(mass)[3:])
-        jac = pb.calculateJacobian(
-            m, GRIP_LINK, [0.0, 0.0, 0.0], q6, self._zero6, self._zero6, physicsClientId=c
-        )
-        j = np.array(jac[0])[:, :3]
-        return np.linalg.inv(j @ np.linalg.inv(m3) @ j.T)
 
     # -- stepping --------------------------------------------------------------------------------
     def _read(self) -> tuple:
@@ -367,19 +332,23 @@ class SetupB:
         c = self.params.viscous_friction_nm_s_per_rad
         return [self._state[i][3] - c[i] * self._state[i][1] for i in range(3)]
 
-    # -- the closed loop's interface (sims.experiment) -------------------------------------------
+    # -- the Plant interface (sims.plants.base) ---------------------------------------------------
+    @property
+    def encoder_resolution(self) -> tuple[float, ...]:
+        """One count per joint on the link side (rad)."""
+        return self._res
+
     def encoder_reading(self) -> list[float]:
         """The encoders, one per joint."""
         return self.encoder_rad()
 
-    def actuation(self, f: list[float], p: list[float]) -> list[float]:
-        """The rotors' torques: the compensator's f plus gravity compensation from the encoders."""
-        g = self.gravity_torque_nm(p)
-        return [f[0] + g[0], f[1] + g[1], f[2] + g[2]]
-
-    def truth(self) -> tuple[list[float], list[float], list[float]]:
+    def truth(self) -> Truth:
         """Transmission torques, friction torques and (unquantised) motor angles, per joint."""
-        return self.spring_torque_nm(), self.friction_torque_nm(), self.motor_angles_rad()
+        return Truth(self.spring_torque_nm(), self.friction_torque_nm(), self.motor_angles_rad())
+
+    def friction_laws(self) -> tuple[FrictionLaw, ...]:
+        """The plant's true friction (eq. 1), :meth:`SetupBParams.friction_laws`."""
+        return self.params.friction_laws()
 
     def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
         """Advance one control period with these rotor torques and this force at the grip."""

@@ -1,0 +1,51 @@
+"""The interface every plant satisfies: what a session, the identification and the tests use.
+
+A plant is the hardware of a device: its encoders (quantised, the only thing the controller
+sees), its actuators, its grip with the force the hand applies there, and the ground truth the
+simulation knows but a real device would not. Gravity compensation, compensators and joint locks
+are the controller's (:mod:`sims.controller`).
+"""
+
+from __future__ import annotations
+
+from typing import NamedTuple, Protocol
+
+from sims.compensator import FrictionLaw
+
+__all__ = ["Plant", "Truth"]
+
+
+class Truth(NamedTuple):
+    """The plant's ground truth at a control tick, one value per joint."""
+
+    transmission_force: list[float]
+    friction_force: list[float]
+    motor_position: list[float]
+
+
+class Plant(Protocol):
+    """A simulated device, advanced one control period at a time."""
+
+    #: Joints the controller drives, and axes at the grip.
+    n_joints: int
+    n_axes: int
+    #: One encoder count per joint, in the joint's unit (m or rad, link side).
+    encoder_resolution: tuple[float, ...]
+
+    def encoder_reading(self) -> list[float]:
+        """The encoders, quantised to whole counts (floor), per joint."""
+
+    def grip_state(self) -> tuple[list[float], list[float]]:
+        """The grip's position and velocity per axis."""
+
+    def truth(self) -> Truth:
+        """Transmission and friction forces and the unquantised motor positions, per joint."""
+
+    def friction_laws(self) -> tuple[FrictionLaw, ...]:
+        """The plant's friction per joint as eq. (1) describes it, seen from the actuator."""
+
+    def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
+        """Hold these actuator forces and this force at the grip for one control period."""
+
+    def close(self) -> None:
+        """Release the physics client(s)."""

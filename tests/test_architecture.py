@@ -1,0 +1,132 @@
+"""The shape of the house (issue 13): no import circles, sims never imports analysis, analysis uses
+only sims' documented public API, no module imports another's private name, short functions.
+
+Imports are read from the source (``ast``), module-level and function-level alike, so a lazy
+import inside a function counts as a dependency too.
+"""
+
+import ast
+from pathlib import Path
+
+import pytest
+
+import sims
+
+ROOT = Path(__file__).resolve().parents[1]
+PACKAGES = ("sims", "analysis")
+MAX_FUNCTION_LINES = 60
+
+
+def _module_name(path: Path) -> str:
+    parts = path.relative_to(ROOT).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _sources(*folders: str) -> dict[str, Path]:
+    return {_module_name(p): p for folder in folders for p in sorted((ROOT / folder).rglob("*.py"))}
+
+
+def _imports(path: Path) -> list[tuple[str, str | None]]:
+    """(module, name) for every import in the file; name is None for ``import module``."""
+    out = []
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            out += [(node.module, alias.name) for alias in node.names]
+        elif isinstance(node, ast.Import):
+            out += [(alias.name, None) for alias in node.names]
+    return out
+
+
+def _resolve(module: str, name: str | None, known: set[str]) -> str | None:
+    """The known module an import refers to (``from sims import log`` → ``sims.log``)."""
+    if name and f"{module}.{name}" in known:
+        return f"{module}.{name}"
+    return module if module in known else None
+
+
+def _graph(folder: str) -> dict[str, set[str]]:
+    sources = _sources(folder)
+    known = set(sources)
+    graph = {m: set() for m in known}
+    for module, path in sources.items():
+        for imported, name in _imports(path):
+            target = _resolve(imported, name, known)
+            if target and target != module and target != folder:
+                graph[module].add(target)
+    return graph
+
+
+@pytest.mark.parametrize("folder", PACKAGES)
+def test_no_import_circle(folder):
+    graph = _graph(folder)
+    state: dict[str, int] = {}
+    path: list[str] = []
+
+    def visit(node):
+        state[node] = 1
+        path.append(node)
+        for nxt in sorted(graph[node]):
+            if state.get(nxt) == 1:
+                raise AssertionError("import circle: " + " → ".join([*path, nxt]))
+            if nxt not in state:
+                visit(nxt)
+        path.pop()
+        state[node] = 2
+
+    for node in sorted(graph):
+        if node not in state:
+            visit(node)
+
+
+def test_sims_never_imports_analysis():
+    offenders = [
+        f"{m}: {imported}"
+        for m, path in _sources("sims").items()
+        for imported, _ in _imports(path)
+        if imported == "analysis" or imported.startswith("analysis.")
+    ]
+    assert offenders == []
+
+
+def test_analysis_uses_only_the_public_api_of_sims():
+    allowed = sims.PUBLIC_FOR_ANALYSIS
+    offenders = []
+    for m, path in _sources("analysis").items():
+        for imported, name in _imports(path):
+            is_sims = imported == "sims" or imported.startswith("sims.")
+            if is_sims and name not in allowed.get(imported, set()):
+                offenders.append(f"{m}: from {imported} import {name}")
+    assert offenders == [], "see sims.PUBLIC_FOR_ANALYSIS"
+
+
+def test_no_private_name_is_imported_across_modules():
+    files = {**_sources("sims", "analysis", "tests"), **_sources("workflow/scripts")}
+    offenders = [
+        f"{m}: from {imported} import {name}"
+        for m, path in files.items()
+        for imported, name in _imports(path)
+        if name and name.startswith("_") and not name.startswith("__")
+    ]
+    assert offenders == []
+
+
+def test_no_function_longer_than_sixty_lines():
+    long = []
+    for m, path in _sources(*PACKAGES).items():
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef):
+                lines = node.end_lineno - node.lineno + 1
+                if lines > MAX_FUNCTION_LINES:
+                    long.append(f"{m}.{node.name}: {lines} lines")
+    assert long == []
+
+
+def test_the_cli_offers_what_the_package_has():
+    """The CLI's choices come from one place each (the registry of cases, the builders)."""
+    from sims.__main__ import EXPERIMENTS as CLI_EXPERIMENTS
+    from sims.__main__ import SETUPS as CLI_SETUPS
+    from sims.experiment import SETUPS
+    from sims.sessions import EXPERIMENTS
+
+    assert tuple(CLI_SETUPS) == tuple(SETUPS)
+    assert tuple(CLI_EXPERIMENTS) == tuple(EXPERIMENTS)
