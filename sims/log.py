@@ -18,7 +18,9 @@ Foxglove app opens and plots them; every per-joint or per-axis quantity is a rep
 
 Writing uses the Foxglove SDK's MCAP writer (Rust; zstd chunks), about four times cheaper per
 message than the pure-Python ``mcap`` writer (0.8 vs 3.2 µs, measured): a run has about half a
-million messages. Reading uses the ``mcap`` package with CRC validation. Messages are encoded with
+million messages. Reading uses the ``mcap`` package for the file's summary and
+:mod:`sims.mcap_index` to cut each topic's messages from the chunks in one vectorised pass (CRCs
+validated). Messages are encoded with
 numpy in one pass: every field is a packed repeated ``double``/``bool`` or an ``sfixed32``, so a
 topic's messages all have one fixed layout; :func:`read_log` checks that layout against protobuf's
 own decoding of the first message of each topic.
@@ -38,6 +40,7 @@ from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 
 from sims.errors import UserError
 from sims.files import atomic_path
+from sims.mcap_index import chunk_records, fixed_size_payloads, message_indexes
 
 PACKAGE = "fcrepro"
 
@@ -251,8 +254,8 @@ def read_log(
         return _read_log(path, topics, start_s, end_s)
     except LogError:
         raise
-    except ValueError as e:  # the layout checks of _decode
-        raise LogError(path, str(e)) from None
+    except ValueError as e:  # the framing checks of sims.mcap_index, the layout checks of _decode
+        raise LogError(path, f"is damaged or not a log of this package: {e}") from None
     except Exception as e:  # mcap's EndOfFile, InvalidMagic, CRCValidationError, struct.error …
         raise LogError(path, f"is damaged ({type(e).__name__}: {e})") from None
 
@@ -263,37 +266,57 @@ def _read_log(
     start_s: float | None,
     end_s: float | None,
 ) -> tuple[dict, dict[str, pd.DataFrame]]:
+    """:func:`read_log` through the chunk and message indexes (:mod:`sims.mcap_index`)."""
     from mcap.reader import make_reader
 
-    wanted = None if topics is None else ["/config", *topics]
-    config: dict = {}
-    raw: dict[str, list[bytes]] = {}
-    times: dict[str, list[int]] = {}
-    schemas: dict[str, tuple[str, bytes]] = {}
     start = None if start_s is None else round(start_s * 1e9)
     end = None if end_s is None else round(end_s * 1e9)
+    config: dict = {}
+    parts: dict[int, tuple[list, list]] = {}
     with open(path, "rb") as f:
-        reader = make_reader(f, validate_crcs=True)
-        if start is not None:
-            for _, _, message in reader.iter_messages(topics=["/config"], log_time_order=False):
-                config = json.loads(message.data)
-        messages = reader.iter_messages(
-            topics=wanted, start_time=start, end_time=end, log_time_order=False
-        )
-        for schema, channel, message in messages:
-            if channel.topic == "/config":
-                config = json.loads(message.data)
+        summary = make_reader(f).get_summary()
+        if summary is None or not summary.chunk_indexes:
+            raise ValueError("no summary section (truncated, or not written by this package)")
+        channels = summary.channels
+        wanted = {
+            cid
+            for cid, c in channels.items()
+            if c.topic == "/config" or topics is None or c.topic in topics
+        }
+        for index in summary.chunk_indexes:
+            outside = (start is not None and index.message_end_time < start) or (
+                end is not None and index.message_start_time >= end
+            )
+            if outside and config:
                 continue
-            raw.setdefault(channel.topic, []).append(message.data)
-            times.setdefault(channel.topic, []).append(message.log_time)
-            schemas[channel.topic] = (schema.name, schema.data)
+            entries = {c: e for c, e in message_indexes(f, index).items() if c in wanted}
+            if not entries:
+                continue
+            data = chunk_records(f, index)
+            for cid, e in entries.items():
+                if channels[cid].topic == "/config":
+                    config = json.loads(fixed_size_payloads(data, e["offset"][:1])[0].tobytes())
+                    continue
+                t = e["log_time"]
+                keep = np.ones(len(t), bool) if start is None else t >= start
+                if end is not None:
+                    keep &= t < end
+                if keep.any():
+                    parts.setdefault(cid, ([], []))[0].append(t[keep])
+                    parts[cid][1].append(fixed_size_payloads(data, e["offset"][keep]))
     frames = {}
-    for topic, datas in raw.items():
-        frames[topic] = _decode(topic, datas, np.asarray(times[topic]), *schemas[topic])
+    for cid, (times, payloads) in parts.items():
+        schema = summary.schemas[channels[cid].schema_id]
+        topic = channels[cid].topic
+        frames[topic] = _decode(
+            topic, np.concatenate(payloads), np.concatenate(times), schema.name, schema.data
+        )
     return config, frames
 
 
-def _decode(topic: str, datas: list[bytes], log_ns: np.ndarray, name: str, data: bytes):
+def _decode(topic: str, payloads: np.ndarray, log_ns: np.ndarray, name: str, data: bytes):
+    """A topic's messages, an (n, size) byte array, as a frame; the layout checked against
+    protobuf's own decoding of the first message."""
     cls = message_class(name, data)
     logged = [f.name for f in cls.DESCRIPTOR.fields]
     expected = [field for field, _ in TOPICS[topic][1]]
@@ -302,14 +325,14 @@ def _decode(topic: str, datas: list[bytes], log_ns: np.ndarray, name: str, data:
             f"{topic} has fields {logged}, this package writes {expected}: the log comes from "
             "another version of the package; run the simulation again"
         )
-    first = cls.FromString(datas[0])
+    first = cls.FromString(payloads[0].tobytes())
     counts = {
         field: len(getattr(first, field)) for field, kind in TOPICS[topic][1] if kind != "sfixed32"
     }
     dtype = _layout(topic, counts)
-    if any(len(d) != dtype.itemsize for d in datas):
+    if payloads.shape[1] != dtype.itemsize:
         raise ValueError(f"{topic}: messages of unexpected size; not a log of this package")
-    rec = np.frombuffer(b"".join(datas), dtype=dtype)
+    rec = np.ascontiguousarray(payloads).view(dtype)[:, 0]
     columns: dict[str, np.ndarray] = {}
     for field, kind in TOPICS[topic][1]:
         values = rec[field]
@@ -321,5 +344,7 @@ def _decode(topic: str, datas: list[bytes], log_ns: np.ndarray, name: str, data:
         if not np.array_equal(values[0].astype(float), np.asarray(getattr(first, field), float)):
             raise ValueError(f"{topic}.{field}: layout check against protobuf failed")
         columns[field] = values.astype(bool) if kind == "bool" else values
-    order = np.argsort(log_ns, kind="stable")
-    return to_frame(log_ns[order] / 1e9, {k: v[order] for k, v in columns.items()})
+    if len(log_ns) > 1 and (np.diff(log_ns.astype(np.int64)) < 0).any():  # written in time order
+        order = np.argsort(log_ns, kind="stable")
+        log_ns, columns = log_ns[order], {k: v[order] for k, v in columns.items()}
+    return to_frame(log_ns / 1e9, columns)
