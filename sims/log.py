@@ -33,14 +33,17 @@ import json
 import os
 from collections.abc import Iterator, Mapping
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 
 from sims.errors import UserError
 from sims.files import atomic_path
 from sims.mcap_index import chunk_records, fixed_size_payloads, message_indexes
+
+if TYPE_CHECKING:  # pandas is imported where frames are made: a simulation never needs it
+    import pandas as pd
 
 PACKAGE = "fcrepro"
 
@@ -194,6 +197,8 @@ def to_frame(time_s: np.ndarray, columns: Mapping[str, np.ndarray]) -> pd.DataFr
         else:
             for j in range(values.shape[1]):
                 out[f"{field}_{j}"] = values[:, j]
+    import pandas as pd
+
     return pd.DataFrame(out, index=pd.Index(np.asarray(time_s), name="time_s"))
 
 

@@ -60,6 +60,16 @@ def runs(setup, seeds=None, experiment="sec5"):
     return _per_run(R("runs/{setup}/{experiment}/{case}/seed{seed}.mcap"), setup, experiment, seeds)
 
 
+def sec5_logs(wildcards):
+    """Every Sec. 5 session log of the setup in ``wildcards``, in the order of its peak tables."""
+    return runs(wildcards.setup)
+
+
+def sec6_logs(wildcards):
+    """Every Sec. 6.2 session log of the setup in ``wildcards``, in the order of its metric tables."""
+    return runs(wildcards.setup, experiment="sec6")
+
+
 def peak_tables(wildcards):
     """Every per-run peak table (Sec. 5) of the setup in ``wildcards``."""
     return _per_run(R("peaks/{setup}/{case}/seed{seed}.csv"), wildcards.setup)

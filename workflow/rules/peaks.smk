@@ -1,30 +1,36 @@
 rule peaks:
-    """The 1.5 s windowed force peaks of one run (analysis.peaks)."""
+    """The 1.5 s windowed force peaks of every Sec. 5 session of a setup, one table per session
+    (analysis.peaks): one job per setup, so that one interpreter reads all its logs."""
     input:
-        log=R("runs/{setup}/sec5/{case}/seed{seed}.mcap"),
+        logs=sec5_logs,
         code=ANALYSIS_CODE,
     output:
-        R("peaks/{setup}/{case}/seed{seed}.csv"),
+        expand(R("peaks/{{setup}}/{case}/seed{seed}.csv"), case=config["cases"], seed=config["seeds"]),
     log:
-        R("peaks/{setup}/{case}/seed{seed}.log"),
+        R("peaks/{setup}.log"),
     params:
         window_s=config["experiment"]["window_s"],
+    wildcard_constraints:
+        setup="[AB]",
     script:
         "../scripts/peaks.py"
 
 
 rule hold_metrics:
-    """The Sec. 6.2 metrics of one run: peak per movement, and travel and rest in each hold (analysis.hold)."""
+    """The Sec. 6.2 metrics of every session of a setup, one table per session: peak per movement,
+    and travel and rest in each hold (analysis.hold); one job per setup."""
     input:
-        log=R("runs/{setup}/sec6/{case}/seed{seed}.mcap"),
+        logs=sec6_logs,
         code=ANALYSIS_CODE,
     output:
-        R("sec6/{setup}/{case}/seed{seed}.csv"),
+        expand(R("sec6/{{setup}}/{case}/seed{seed}.csv"), case=config["sec6_cases"], seed=config["seeds"]),
     log:
-        R("sec6/{setup}/{case}/seed{seed}.log"),
+        R("sec6/{setup}.log"),
     params:
         window_s=config["experiment"]["window_s"],
         rest_window_s=config["sec6"]["rest_window_s"],
         rest_band_m=config["sec6"]["rest_band_m"],
+    wildcard_constraints:
+        setup="[AB]",
     script:
         "../scripts/hold_metrics.py"
