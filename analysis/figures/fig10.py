@@ -11,7 +11,13 @@ TITLE = "Setup A: variable α, one movement and its hold (reproduces Fig. 10)"
 
 
 def from_runs(
-    logs: Sequence[str], summary_csv: str, movement: int, period_s: float, png: str, pdf: str
+    logs: Sequence[str],
+    summary_csv: str,
+    movement: int,
+    period_s: float,
+    window_s: float,
+    png: str,
+    pdf: str,
 ) -> None:
     """Draw the figure from the Sec. 6 logs (one per case) and the Sec. 6 summary table."""
-    sec6.from_runs("A", TITLE, logs, summary_csv, movement, period_s, png, pdf)
+    sec6.from_runs("A", TITLE, logs, summary_csv, movement, period_s, window_s, png, pdf)

@@ -13,6 +13,7 @@ import numpy as np
 import pandas as pd
 
 from analysis import style
+from analysis.frames import field_columns
 
 ROWS = [
     ("x_m", "position (mm)", 1e3),
@@ -22,10 +23,10 @@ ROWS = [
 
 
 def _along(df: pd.DataFrame, name: str) -> tuple[np.ndarray, int]:
-    cols = [c for c in df if c == name or c.startswith(f"{name}_")]
+    cols = field_columns(df, name)
     if len(cols) == 1:
         return df[cols[0]].to_numpy(), 1
-    plan = df[[c for c in df if c.startswith("planned_m_")]].to_numpy()
+    plan = df[field_columns(df, "planned_m")].to_numpy()
     delta = plan[-1] - plan[0]
     axis = int(np.argmax(np.abs(delta)))
     sign = 1 if delta[axis] >= 0 else -1
@@ -33,9 +34,15 @@ def _along(df: pd.DataFrame, name: str) -> tuple[np.ndarray, int]:
 
 
 def draw(
-    traces: Sequence[pd.DataFrame], summary: pd.DataFrame, title: str, png: str, pdf: str | None
+    traces: Sequence[pd.DataFrame],
+    summary: pd.DataFrame,
+    title: str,
+    png: str,
+    pdf: str | None,
+    window_s: float = 1.5,
 ) -> None:
-    """Draw from one :func:`analysis.timeseries.cycle` table per case and the Sec. 6 summary."""
+    """Draw from one :func:`analysis.timeseries.cycle` table per case and the Sec. 6 summary;
+    the hold begins ``window_s`` after the movement's beat (:mod:`analysis.hold`)."""
     style.use()
     fig = plt.figure(figsize=(7.2, 7.6))
     grid = fig.add_gridspec(len(ROWS) + 1, 1, height_ratios=[1, 1, 1, 0.9], hspace=0.35)
@@ -51,7 +58,7 @@ def draw(
     windows = traces[0].attrs.get("windows_s", [])
     for ax in axes:
         for w in windows[:1]:
-            ax.axvline(w + 1.5, color="k", ls="--", lw=0.5)
+            ax.axvline(w + window_s, color="k", ls="--", lw=0.5)
     axes[0].legend(loc="best")
     axes[-1].set_xlabel("time from the movement's beat (s); dashed: the hold begins", labelpad=2)
     table = fig.add_subplot(grid[-1])
@@ -90,6 +97,7 @@ def from_runs(
     summary_csv: str,
     movement: int,
     period_s: float,
+    window_s: float,
     png: str,
     pdf: str | None = None,
 ) -> None:
@@ -98,4 +106,4 @@ def from_runs(
 
     summary = pd.read_csv(summary_csv)
     traces = [cycle(path, movement, 1, period_s) for path in logs]
-    draw(traces, summary[summary["setup"] == setup], title, png, pdf)
+    draw(traces, summary[summary["setup"] == setup], title, png, pdf, window_s)

@@ -108,6 +108,7 @@ rule fig10:
     params:
         movement=config["figures"]["sec6_movement"],
         period_s=config["sec6"]["movement_period_s"],
+        window_s=config["experiment"]["window_s"],
     script:
         "../scripts/fig10.py"
 
@@ -126,5 +127,6 @@ rule fig11:
     params:
         movement=config["figures"]["sec6_movement"],
         period_s=config["sec6"]["movement_period_s"],
+        window_s=config["experiment"]["window_s"],
     script:
         "../scripts/fig11.py"
