@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b}``.
+"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b,all}``.
 
 Each prints its figures in one run; none of them is a test (timings vary with the machine). The
 physics step's convergence table, which needs the analysis' peaks, is
@@ -60,57 +60,152 @@ def bench_compensator(n_steps: int = 200_000) -> None:
             print(f"{name} step, {n_joints} joint(s): {us:.2f} µs")
 
 
-def bench_setup(setup: str, config_path: str | None = None) -> None:
-    """Print the wall time of one Sec. 5 run on a setup, its real-time factor, the ratio of the
-    closed loop to bare ``stepSimulation`` calls, and what writing the log adds."""
+def measure_setup(setup: str, config_path: str | None = None) -> dict[str, float]:
+    """One Sec. 5 session of case PD on ``setup``: its closed loop's wall time, the same number
+    of bare ``stepSimulation`` calls on the same plant, writing and reading its log (s)."""
     import tempfile
 
     import pybullet as pb
 
     from sims.config import load
     from sims.experiment import run
-    from sims.log import write_log
+    from sims.log import read_log, write_log
     from sims.params import experimenter_params
     from sims.sessions import build_session
 
     # The plant's true friction: where the compensator's friction comes from costs nothing a step.
     config = load(config_path, [f"setup_{setup.lower()}.compensator.friction_source=truth"])
-    simulated_s = experimenter_params(config, setup).session_s
+    out = {"simulated_s": experimenter_params(config, setup).session_s}
     t0 = time.perf_counter()
     log = run(setup, "PD", 0, config)
-    loop_s = time.perf_counter() - t0
+    out["loop_s"] = time.perf_counter() - t0
     with tempfile.TemporaryDirectory() as tmp:
         t0 = time.perf_counter()
         write_log(f"{tmp}/bench.mcap", log.config, log.time_s, log.topics)
-        log_s = time.perf_counter() - t0
+        out["log_s"] = time.perf_counter() - t0
+        import pandas  # noqa: F401 (imported by every reader of frames; not part of the read)
+
+        t0 = time.perf_counter()
+        read_log(f"{tmp}/bench.mcap")
+        out["read_s"] = time.perf_counter() - t0
     # The bare reference: the same plant, built as the run builds it, stepped with no loop around.
     session = build_session(config, setup, "sec5", "PD", 0)
-    plant = session.plant
-    n_steps = len(log.time_s) * plant.params.physics_substeps
-    step, cid = pb.stepSimulation, plant.client
+    n_steps = len(log.time_s) * session.plant.params.physics_substeps
+    step, cid = pb.stepSimulation, session.plant.client
     t0 = time.perf_counter()
     for _ in range(n_steps):
         step(physicsClientId=cid)
-    bare_s = time.perf_counter() - t0
+    out["bare_s"] = time.perf_counter() - t0
+    out["n_steps"] = n_steps
     session.close()
-    print(f"Setup {setup}, case PD, {simulated_s:.1f} s simulated, {n_steps} physics steps")
-    print(
-        f"  closed-loop run:         {loop_s:6.2f} s wall "
-        f"(real-time factor {simulated_s / loop_s:.1f})"
-    )
+    return out
+
+
+def bench_setup(setup: str, config_path: str | None = None) -> None:
+    """Print the wall time of one Sec. 5 run on a setup, its real-time factor, the ratio of the
+    closed loop to bare ``stepSimulation`` calls, and what writing and reading the log take."""
+    m = measure_setup(setup, config_path)
+    loop_s, bare_s, log_s = m["loop_s"], m["bare_s"], m["log_s"]
+    print(f"Setup {setup}, case PD, {m['simulated_s']:.1f} s simulated, {m['n_steps']} steps")
+    rtf = m["simulated_s"] / loop_s
+    print(f"  closed-loop run:         {loop_s:6.2f} s (real-time factor {rtf:.1f})")
     print(f"  bare stepSimulation:     {bare_s:6.2f} s  -> loop/bare = {loop_s / bare_s:.2f}")
     print(f"  writing the MCAP log:    {log_s:6.2f} s  (+{100 * log_s / loop_s:.0f} % of the run)")
+    print(f"  reading it into frames:  {m['read_s']:6.2f} s")
     print(f"  run + log:               {loop_s + log_s:6.2f} s")
+
+
+def _wall(cmd: list[str], cwd, env=None) -> float:
+    import subprocess
+
+    t0 = time.perf_counter()
+    done = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True)
+    if done.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed:\n{done.stderr[-2000:]}")
+    return time.perf_counter() - t0
+
+
+def _peak_rss_mb(setup: str) -> float:
+    """Peak resident memory of one Sec. 5 session run as its own process (MB)."""
+    import subprocess
+    import sys
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as tmp:
+        cmd = [
+            sys.executable,
+            "-c",
+            "import resource, sys; from sims.config import load; "
+            "from sims.experiment import run_to_file; "
+            f"c = load(None, ['setup_{setup.lower()}.compensator.friction_source=truth']); "
+            f"run_to_file('{setup}', 'PD', 0, c, sys.argv[1], False); "
+            "print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)",
+            f"{tmp}/x.mcap",
+        ]
+        done = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    return int(done.stdout.split()[-1]) / 1024
+
+
+#: (row, target) of ``python -m sims.bench all`` (issue 14).
+TARGETS = {
+    "paper reproduction (snakemake --cores all)": "≤ 75 s",
+    "smoke run": "≤ 25 s",
+    "pytest (default selection)": "≤ 60 s",
+    "one Setup A Sec. 5 session": "≤ 2.0 s",
+    "one Setup B Sec. 5 session": "≤ 10 s",
+    "loop / bare stepSimulation, A": "≤ 2.0",
+    "loop / bare stepSimulation, B": "≤ 2.0",
+    "reading one Setup B log into frames": "≤ 1.0 s",
+    "peak RSS of a Setup B session": "≤ 1 GB",
+}
+
+
+def bench_all(quick: bool = False) -> None:
+    """Print one table: every row of :data:`TARGETS`, measured here, and its target. With
+    ``quick`` the workflow and pytest rows (minutes each) are skipped."""
+    import os
+    import shutil
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    rows = {"peak RSS of a Setup B session": f"{_peak_rss_mb('B'):.0f} MB"}
+    for setup in ("A", "B"):
+        m = measure_setup(setup)
+        rows[f"one Setup {setup} Sec. 5 session"] = f"{m['loop_s'] + m['log_s']:.2f} s"
+        rows[f"loop / bare stepSimulation, {setup}"] = f"{m['loop_s'] / m['bare_s']:.2f}"
+        if setup == "B":
+            rows["reading one Setup B log into frames"] = f"{m['read_s']:.2f} s"
+    if not quick:
+        snakemake = [sys.executable, "-m", "snakemake", "--cores", "all", "-q"]
+        for row, extra in (
+            ("paper reproduction (snakemake --cores all)", []),
+            ("smoke run", ["--configfile", "workflow/config/smoke.yaml"]),
+        ):
+            with tempfile.TemporaryDirectory() as tmp:
+                shutil.copy(root / "Snakefile", tmp)
+                shutil.copytree(root / "workflow", Path(tmp) / "workflow")
+                rows[row] = f"{_wall([*snakemake, *extra], tmp):.0f} s"
+        env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
+        pytest = [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider"]
+        rows["pytest (default selection)"] = f"{_wall(pytest, root, env):.0f} s"
+    print(f"{'what':45} {'measured':>10}  target")
+    for row, target in TARGETS.items():
+        print(f"{row:45} {rows.get(row, 'skipped'):>10}  {target}")
 
 
 def main(argv: list[str] | None = None) -> None:
     """Entry point of ``python -m sims.bench``."""
     parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
-    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b"])
+    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b", "all"])
+    parser.add_argument("--quick", action="store_true", help="all: skip the workflow and pytest")
     parser.add_argument("--config", default=None, help="config file (default: the workflow's)")
     args = parser.parse_args(argv)
     if args.what == "compensator":
         bench_compensator()
+    elif args.what == "all":
+        bench_all(args.quick)
     else:
         bench_setup(args.what[-1].upper(), args.config)
 

@@ -2,8 +2,8 @@
 
 Per tick: read the encoders, step the compensator, add the controller's own terms (gravity
 compensation), read the grip, step the experimenter, log, then hold it all for one period.
-Every logged field is named once, in :data:`LOGGED`: its topic and field in :mod:`sims.log`, and
-where its per-tick value comes from; the loop appends each value to that field's list.
+Every logged field is named once, in :data:`LOGGED`: where its per-tick value comes from and its
+topic and field in :mod:`sims.log`; the per-tick record is packed and unpacked from that table.
 """
 
 from __future__ import annotations
@@ -18,17 +18,19 @@ from sims.sessions import Session
 
 __all__ = ["LOGGED", "Progress", "closed_loop"]
 
-#: Each logged per-tick value: its name in the loop → (topic, field) of the log (sims.log.TOPICS).
+#: Each logged per-tick value, in record order: the expression of the loop's variables that
+#: gives it (``comp`` is the controller's compensator) → (topic, field) of the log
+#: (sims.log.TOPICS). The per-tick record is packed and unpacked from this table alone.
 LOGGED = {
     "p": ("/encoder", "position"),
     "f": ("/compensator", "f"),
-    "f_m": ("/compensator", "f_m"),
-    "f_d": ("/compensator", "f_d"),
-    "f_phi": ("/compensator", "f_phi"),
-    "q": ("/compensator", "q"),
-    "alpha": ("/compensator", "alpha"),
-    "w": ("/compensator", "w"),
-    "static": ("/compensator", "static"),
+    "comp.f_m": ("/compensator", "f_m"),
+    "comp.f_d": ("/compensator", "f_d"),
+    "comp.f_phi": ("/compensator", "f_phi"),
+    "comp.q": ("/compensator", "q"),
+    "comp.alpha": ("/compensator", "alpha"),
+    "comp.w": ("/compensator", "w"),
+    "comp.static": ("/compensator", "static"),
     "fe": ("/force_sensor", "force"),
     "x": ("/truth", "end_effector_position"),
     "v": ("/truth", "end_effector_velocity"),
@@ -37,6 +39,12 @@ LOGGED = {
     "xm": ("/truth", "motor_position"),
     "u": ("/truth", "actuator_force"),
 }
+_ARGS = "p, f, comp, fe, x, v, tr, fr, xm, u"
+# One flat tuple of floats a tick (cheap to build, and untracked by the garbage collector), and
+# the same values grouped per field (to learn the widths): both generated from LOGGED, so that
+# no column order is kept by hand. (As collections.namedtuple, code generated with eval.)
+_pack = eval(f"lambda {_ARGS}: ({', '.join(f'*{e}' for e in LOGGED)},)")
+_group = eval(f"lambda {_ARGS}: ({', '.join(LOGGED)},)")
 
 
 class Progress:
@@ -67,21 +75,14 @@ class Progress:
             print(file=self.stream)
 
 
-def _columns(values: list, dtype=float) -> np.ndarray:
-    """One field's per-tick values (lists or tuples of equal length) as an (n_ticks, n) array."""
-    return np.array(values, dtype=dtype)
-
-
 def closed_loop(
     session: Session, period_s: float, progress: Progress | None = None
 ) -> dict[str, dict[str, np.ndarray]]:
     """Run a session tick by tick; return its topics' columns (see :data:`sims.log.TOPICS`)."""
     plant, ctrl, hand, plan = session.plant, session.controller, session.hand, session.plan
     comp, na, support = ctrl.compensator, plant.n_axes, session.weight_support_n
-    store = {name: [] for name in LOGGED}
-    (p_, f_, fm_, fd_, fphi_, q_, al_, w_, st_, fe_, x_, v_, tr_, fr_, xm_, u_) = (
-        store[name].append for name in LOGGED
-    )
+    rows, widths = [], None
+    append, pack = rows.append, _pack
     step, command, drive, sensor = comp.step, ctrl.command, hand.drive, hand.sensor
     encoder, grip, truth, apply = plant.encoder_reading, plant.grip_state, plant.truth, plant.apply
     ctrl.reset(encoder())
@@ -96,18 +97,26 @@ def closed_loop(
         d = drive(k, x, v)
         fe = sensor(d_prev, v_prev, v) if k else zeros
         tr, fr, xm = truth()
-        # The compensator updates its parts in place: they are copied as logged.
-        p_(p), f_(f), fm_((*comp.f_m,)), fd_((*comp.f_d,)), fphi_((*comp.f_phi,))
-        q_((*comp.q,)), al_((*comp.alpha,)), w_((*comp.w,)), st_((*comp.static,))
-        fe_(fe), x_(x), v_(v), tr_(tr), fr_(fr), xm_(xm), u_(u)
+        if widths is None:
+            widths = [len(g) for g in _group(p, f, comp, fe, x, v, tr, fr, xm, u)]
+        append(pack(p, f, comp, fe, x, v, tr, fr, xm, u))
         apply(u, [d[j] + support[j] for j in range(na)])
         d_prev, v_prev = d, v
         if progress is not None and k % every == 0:
             progress.update(t)
+    return _topics(np.array(rows, dtype=float), widths, plan)
+
+
+def _topics(record: np.ndarray, widths: list[int], plan) -> dict[str, dict[str, np.ndarray]]:
+    """The per-tick records split into the log's topics and fields (:data:`LOGGED`)."""
     topics: dict[str, dict[str, np.ndarray]] = {
         "/hand": {"planned_position": plan.position, "beat_index": plan.beat_index}
     }
-    for name, (topic, field) in LOGGED.items():
-        values = _columns(store.pop(name))
-        topics.setdefault(topic, {})[field] = values.astype(bool) if name == "static" else values
+    i = 0
+    for (name, (topic, field)), width in zip(LOGGED.items(), widths, strict=True):
+        values = record[:, i : i + width]
+        topics.setdefault(topic, {})[field] = (
+            values.astype(bool) if name == "comp.static" else values
+        )
+        i += width
     return topics
