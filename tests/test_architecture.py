@@ -130,3 +130,13 @@ def test_the_cli_offers_what_the_package_has():
 
     assert tuple(CLI_SETUPS) == tuple(SETUPS)
     assert tuple(CLI_EXPERIMENTS) == tuple(EXPERIMENTS)
+
+
+def test_every_logged_field_is_named_once_in_the_loop():
+    """sims.loop.LOGGED names every field the log's schema has (but the plan's /hand), once."""
+    from sims.log import TOPICS
+    from sims.loop import LOGGED
+
+    expected = [(t, f) for t, (_, fields) in TOPICS.items() if t != "/hand" for f, _ in fields]
+    assert sorted(LOGGED.values()) == sorted(expected)
+    assert len(set(LOGGED.values())) == len(LOGGED)
