@@ -173,7 +173,8 @@ def bench_all(quick: bool = False) -> None:
     rows = {"peak RSS of a Setup B session": f"{_peak_rss_mb('B'):.0f} MB"}
     for setup in ("A", "B"):
         m = measure_setup(setup)
-        rows[f"one Setup {setup} Sec. 5 session"] = f"{m['loop_s'] + m['log_s']:.2f} s"
+        # the closed loop, as the figures (its log is written in another m["log_s"])
+        rows[f"one Setup {setup} Sec. 5 session"] = f"{m['loop_s']:.2f} s"
         rows[f"loop / bare stepSimulation, {setup}"] = f"{m['loop_s'] / m['bare_s']:.2f}"
         if setup == "B":
             rows["reading one Setup B log into frames"] = f"{m['read_s']:.2f} s"
