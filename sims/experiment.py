@@ -20,7 +20,18 @@ from sims.loop import Progress, closed_loop
 from sims.params import experimenter_params, plant_params, sec6_experimenter
 from sims.sessions import BUILDERS, EXPERIMENTS, build_session
 
-__all__ = ["N_JOINTS", "SETUPS", "RunLog", "run", "run_to_file"]
+__all__ = [
+    "N_JOINTS",
+    "SETUPS",
+    "RunLog",
+    "check_parameters",
+    "check_run_arguments",
+    "needs_friction",
+    "run",
+    "run_to_file",
+    "session_s",
+    "source_hash",
+]
 
 #: The setups, and the joints each setup's compensator drives (and its friction file holds).
 SETUPS = sorted(BUILDERS)
@@ -71,6 +82,8 @@ def check_parameters(config: Mapping, setup: str, experiment: str = "sec5") -> N
 
 
 def check_run_arguments(setup: str, case: str, seed: int, experiment: str) -> None:
+    """Raise :class:`ConfigError` naming the argument if the setup, experiment, case or seed of a
+    session is not one this package knows."""
     if setup not in SETUPS:
         raise ConfigError(f"setup = {setup!r} is not known; allowed: {', '.join(SETUPS)}")
     if experiment not in EXPERIMENTS:
