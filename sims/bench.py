@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b,all}``.
+"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b,all,scaling}``.
 
 Each prints its figures in one run; none of them is a test (timings vary with the machine). The
 physics step's convergence table, which needs the analysis' peaks, is
@@ -98,6 +98,16 @@ def measure_setup(setup: str, config_path: str | None = None) -> dict[str, float
     out["bare_s"] = time.perf_counter() - t0
     out["n_steps"] = n_steps
     session.close()
+    # The floor of any loop that drives this plant from Python at this step: the plant's own
+    # substep loop (state read, spring-damper, force write, step) with constant inputs, and no
+    # compensator, controller, experimenter or logging.
+    session = build_session(config, setup, "sec5", "PD", 0)
+    plant, zeros = session.plant, [0.0] * session.plant.n_axes
+    t0 = time.perf_counter()
+    for _ in range(len(log.time_s)):
+        plant.apply(zeros, zeros)
+    out["plant_s"] = time.perf_counter() - t0
+    session.close()
     return out
 
 
@@ -110,6 +120,8 @@ def bench_setup(setup: str, config_path: str | None = None) -> None:
     rtf = m["simulated_s"] / loop_s
     print(f"  closed-loop run:         {loop_s:6.2f} s (real-time factor {rtf:.1f})")
     print(f"  bare stepSimulation:     {bare_s:6.2f} s  -> loop/bare = {loop_s / bare_s:.2f}")
+    plant_s = m["plant_s"]
+    print(f"  the plant's substeps:    {plant_s:6.2f} s  -> loop/plant = {loop_s / plant_s:.2f}")
     print(f"  writing the MCAP log:    {log_s:6.2f} s  (+{100 * log_s / loop_s:.0f} % of the run)")
     print(f"  reading it into frames:  {m['read_s']:6.2f} s")
     print(f"  run + log:               {loop_s + log_s:6.2f} s")
@@ -155,6 +167,8 @@ TARGETS = {
     "one Setup B Sec. 5 session": "≤ 10 s",
     "loop / bare stepSimulation, A": "≤ 2.0",
     "loop / bare stepSimulation, B": "≤ 2.0",
+    "  the plant's substep loop alone, A": "(floor)",
+    "  the plant's substep loop alone, B": "(floor)",
     "reading one Setup B log into frames": "≤ 1.0 s",
     "peak RSS of a Setup B session": "≤ 1 GB",
 }
@@ -176,6 +190,7 @@ def bench_all(quick: bool = False) -> None:
         # the closed loop, as the issue's figures (its log is written in another m["log_s"])
         rows[f"one Setup {setup} Sec. 5 session"] = f"{m['loop_s']:.2f} s"
         rows[f"loop / bare stepSimulation, {setup}"] = f"{m['loop_s'] / m['bare_s']:.2f}"
+        rows[f"  the plant's substep loop alone, {setup}"] = f"{m['plant_s']:.2f} s"
         if setup == "B":
             rows["reading one Setup B log into frames"] = f"{m['read_s']:.2f} s"
     if not quick:
@@ -196,10 +211,43 @@ def bench_all(quick: bool = False) -> None:
         print(f"{row:45} {rows.get(row, 'skipped'):>10}  {target}")
 
 
+def bench_scaling() -> None:
+    """Print how the cost grows: one PD session of each setup at 10 and 30 cycles, and the smoke
+    workflow with one seed (16 sessions) and two (32 sessions)."""
+    import shutil
+    import sys
+    import tempfile
+    from pathlib import Path
+
+    from sims.config import load
+    from sims.experiment import run
+
+    for setup in ("A", "B"):
+        for n_cycles in (10, 30):
+            config = load(
+                None,
+                [
+                    f"setup_{setup.lower()}.compensator.friction_source=truth",
+                    f"experiment.n_cycles={n_cycles}",
+                ],
+            )
+            t0 = time.perf_counter()
+            run(setup, "PD", 0, config)
+            print(f"Setup {setup}, {n_cycles} cycles: {time.perf_counter() - t0:.2f} s")
+    root = Path(__file__).resolve().parents[1]
+    for seeds in ("[0]", "[0,1]"):
+        with tempfile.TemporaryDirectory() as tmp:
+            shutil.copy(root / "Snakefile", tmp)
+            shutil.copytree(root / "workflow", Path(tmp) / "workflow")
+            cmd = [sys.executable, "-m", "snakemake", "--cores", "all", "-q"]
+            cmd += ["--configfile", "workflow/config/smoke.yaml", "--config", f"seeds={seeds}"]
+            print(f"smoke workflow, seeds {seeds}: {_wall(cmd, tmp):.0f} s")
+
+
 def main(argv: list[str] | None = None) -> None:
     """Entry point of ``python -m sims.bench``."""
     parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
-    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b", "all"])
+    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b", "all", "scaling"])
     parser.add_argument("--quick", action="store_true", help="all: skip the workflow and pytest")
     parser.add_argument("--config", default=None, help="config file (default: the workflow's)")
     args = parser.parse_args(argv)
@@ -207,6 +255,8 @@ def main(argv: list[str] | None = None) -> None:
         bench_compensator()
     elif args.what == "all":
         bench_all(args.quick)
+    elif args.what == "scaling":
+        bench_scaling()
     else:
         bench_setup(args.what[-1].upper(), args.config)
 

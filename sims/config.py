@@ -8,6 +8,7 @@ so a run started by hand and one started by the workflow see the same parameters
 from __future__ import annotations
 
 import copy
+import functools
 import math
 from collections.abc import Iterable, Mapping
 from pathlib import Path
@@ -32,10 +33,14 @@ class ConfigError(UserError):
     """A configuration that does not satisfy the schema; the message names the key."""
 
 
+#: libyaml's parser where PyYAML was built with it (ten times faster, the same safe constructor).
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
 def _load_yaml(path: Path) -> Any:
     try:
         with open(path) as f:
-            return yaml.safe_load(f)
+            return yaml.load(f, Loader=_LOADER)
     except FileNotFoundError:
         raise ConfigError(f"config file {path} does not exist") from None
 
@@ -146,6 +151,12 @@ def coerce_cli_values(config: dict) -> dict:
     return config
 
 
+@functools.cache
+def _validator() -> jsonschema.Draft202012Validator:
+    """The schema's validator, read once a process."""
+    return jsonschema.Draft202012Validator(_load_yaml(SCHEMA))
+
+
 def validate(config: Mapping, workflow: bool = False) -> None:
     """Raise :class:`ConfigError` naming the first offending key, its value and what is allowed.
 
@@ -154,9 +165,7 @@ def validate(config: Mapping, workflow: bool = False) -> None:
     physics step can represent the plants (:mod:`sims.regime`); with ``workflow``, also what the
     workflow's analysis and figures need (:func:`_analysis_checks`).
     """
-    schema = _load_yaml(SCHEMA)
-    validator = jsonschema.Draft202012Validator(schema)
-    errors = sorted(validator.iter_errors(config), key=lambda e: list(e.absolute_path))
+    errors = sorted(_validator().iter_errors(config), key=lambda e: list(e.absolute_path))
     if errors:
         e = errors[0]
         key = ".".join(str(p) for p in e.absolute_path) or "(top level)"
@@ -178,7 +187,7 @@ def validate(config: Mapping, workflow: bool = False) -> None:
 def _parse_value(text: str) -> Any:
     """A ``--set`` value as YAML, with numbers such as ``1e6`` or ``2e+6`` read as floats (YAML
     1.1 reads them as strings, having no dot), also inside lists."""
-    value = yaml.safe_load(text)
+    value = yaml.load(text, Loader=_LOADER)
 
     def number(v: Any) -> Any:
         if isinstance(v, list):

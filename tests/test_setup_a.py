@@ -246,14 +246,17 @@ def test_cli_identifies_first_when_no_friction_is_given(tmp_path):
 
 @pytest.mark.slow
 def test_halving_the_physics_step_does_not_change_the_peaks():
-    """The chosen step (4 substeps, 0.25 ms): halving it changes no case's mean peak force
-    significantly (Welch p > 0.01 over 30 windows a direction), and the uncompensated case,
-    which is not chaotic, by less than 1 %."""
-    from analysis.convergence import convergence_table
+    """The chosen step (4 substeps, 0.25 ms) against 8, with four session seeds as the unit
+    (analysis.convergence): no compensated case's session means change significantly (paired
+    p > 0.01), and the uncompensated case, which is not chaotic (its change is the same in every
+    seed, so any p is tiny), by less than 0.1 %."""
+    from analysis.convergence import step_study, step_table
 
-    table = convergence_table(load(None, TRUTH), ["NC", "C", "CD", "P", "PD"], 4)
-    assert (table["p_welch"] > 0.01).all(), table
-    assert (table.loc[table["case"] == "NC", "change_pct"].abs() < 1.0).all(), table
+    table = step_table(step_study(load(None, TRUTH), "A", [4, 8], [0, 1, 2, 3], jobs=2))
+    coarse = table[table["substeps"] == 4]
+    nc = coarse["case"] == "NC"
+    assert (coarse.loc[~nc, "p_paired"] > 0.01).all(), coarse
+    assert (coarse.loc[nc, "change_pct"].abs() < 0.1).all(), coarse
 
 
 @pytest.mark.parametrize("case", ["C", "P"])

@@ -343,8 +343,29 @@ class SetupB:
         return self.encoder_rad()
 
     def truth(self) -> Truth:
-        """Transmission torques, friction torques and (unquantised) motor angles, per joint."""
-        return Truth(self.spring_torque_nm(), self.friction_torque_nm(), self.motor_angles_rad())
+        """Transmission torques, friction torques and (unquantised) motor angles, per joint:
+        :meth:`spring_torque_nm`, :meth:`friction_torque_nm` and :meth:`motor_angles_rad`, in
+        one pass over the state (the same arithmetic; it runs every tick)."""
+        (
+            (q0, w0, _, m0),
+            (q1, w1, _, m1),
+            (q2, w2, _, m2),
+            (r0, v0, _, _),
+            (r1, v1, _, _),
+            (r2, v2, _, _),
+        ) = self._state
+        k0, k1, k2 = self._k
+        c0, c1, c2 = self._c
+        d0, d1, d2 = self.params.viscous_friction_nm_s_per_rad
+        return Truth(
+            [
+                k0 * (r0 - q0) + c0 * (v0 - w0),
+                k1 * (r1 - q1) + c1 * (v1 - w1),
+                k2 * (r2 - q2) + c2 * (v2 - w2),
+            ],
+            [m0 - d0 * w0, m1 - d1 * w1, m2 - d2 * w2],
+            [r0, r1, r2],
+        )
 
     def friction_laws(self) -> tuple[FrictionLaw, ...]:
         """The plant's true friction (eq. 1), :meth:`SetupBParams.friction_laws`."""

@@ -83,7 +83,7 @@ setup_b:
     viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # chosen: a straight symmetric Φ equal to the Coulomb level at 1 rad/s
     gravity_m_per_s2: 9.81                     # standard gravity
     solver_inner_iterations: 10                # chosen: Bullet's default 1 lets the held arm creep by counts (README)
-    physics_substeps: 4                        # as Setup A: the joint modes are at 113–220 Hz
+    physics_substeps: 4                        # chosen by the convergence check (README): 2 diverges for case C; C alone is not converged at 4 (README)
   compensator:
     stiffness_nm_per_rad: 5.0e+4               # K, Sec. 5.2
     alpha_per_s: 20.0                          # α, Sec. 5.2
