@@ -16,7 +16,11 @@
 #   results/claims.{csv,md}                      the paper's claims checked (analysis.claims)
 #   results/report.html                          snakemake --report results/report.html
 #
-# Targets: all (default), claims, fig03, fig04, fig06 ... fig11, tables; a smoke run: --configfile workflow/config/smoke.yaml
+#   results/realism/<variant>/claims.csv        the claims under one realism variant (sims.realism)
+#   results/tables/realism.csv, figures/realism.{png,pdf}   claims × realism variants
+#
+# Targets: all (default), claims, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
+# each realism knob, six whole runs: not part of all); a smoke run: --configfile workflow/config/smoke.yaml
 # Every rule has the package code it runs as an input (workflow/rules/common.smk): editing sims/ or
 # analysis/ reruns what depends on it.
 import sys
@@ -51,6 +55,7 @@ include: "workflow/rules/peaks.smk"
 include: "workflow/rules/stats.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/realism.smk"
 
 
 rule all:
@@ -68,3 +73,10 @@ rule all:
         figure("fig09"),
         figure("fig10"),
         figure("fig11"),
+
+
+rule realism:
+    """The claims with each realism knob of the plants alone and all together (issue 15)."""
+    input:
+        R("tables/realism.csv"),
+        figure("realism"),

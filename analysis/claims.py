@@ -494,6 +494,8 @@ CLAIMS: tuple[Spec, ...] = (
         "identified F_p and F_n within 5 % of their mean on every joint",
         check_symmetric,
         {"max_asymmetry": 0.05},
+        why="the gravity model's mass error biases joint 1's identification one way (README, "
+        "Realism: only the model_error knob moves this claim)",
     ),
     Spec(
         "S2.3-c",

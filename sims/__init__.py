@@ -19,7 +19,8 @@ Layout (one room per job):
 ``sims.log`` (``read_log``, ``to_frame``, ``LogError``, ``damaged_logs_removed``), ``sims.files``
 (``write_csv``, ``write_text``, ``atomic_path``, ``start_job``), ``sims.compensator`` (the
 algorithms), ``sims.identify.laws_from_json``, ``sims.params.true_friction_laws`` and
-``sims.experiment.run``, ``sims.config.load``. sims never imports analysis.
+``true_static_levels``, ``sims.experiment.run``, ``sims.config.load``. sims never imports
+analysis.
 """
 
 #: Modules and names of sims that analysis may import (tests/test_architecture.py).
@@ -28,7 +29,7 @@ PUBLIC_FOR_ANALYSIS = {
     "sims.files": {"write_csv", "write_text", "atomic_path", "start_job"},
     "sims.compensator": {"AlgFC", "CompensatorSettings", "FrictionLaw", "PiecewiseLinear"},
     "sims.identify": {"laws_from_json"},
-    "sims.params": {"true_friction_laws"},
+    "sims.params": {"true_friction_laws", "true_static_levels"},
     "sims.experiment": {"run"},
     "sims.config": {"load"},
 }

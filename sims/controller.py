@@ -34,12 +34,27 @@ __all__ = ["ArmModel", "Controller", "LockedJoints"]
 
 
 class ArmModel:
-    """The controller's model of Setup B's arm, in its own PyBullet client (DIRECT mode)."""
+    """The controller's model of Setup B's arm, in its own PyBullet client (DIRECT mode).
 
-    def __init__(self, params: SetupBParams) -> None:
+    Parameters
+    ----------
+    params
+        The arm's parameters.
+    mass_error
+        The model's masses relative to the arm's, minus one (0.05: every body 5 % heavier in the
+        model than in the plant); the model error of a real controller's gravity compensation.
+    """
+
+    def __init__(self, params: SetupBParams, mass_error: float = 0.0) -> None:
         self.client = pb.connect(pb.DIRECT)
         self.body = load_arm(self.client)
         prepare_arm(self.body, self.client, params)
+        if mass_error:
+            for link in range(pb.getNumJoints(self.body, physicsClientId=self.client)):
+                mass = pb.getDynamicsInfo(self.body, link, physicsClientId=self.client)[0]
+                pb.changeDynamics(
+                    self.body, link, mass=mass * (1.0 + mass_error), physicsClientId=self.client
+                )
         self._zero6 = [0.0] * 6
 
     def gravity_torque_nm(self, q: list[float]) -> list[float]:

@@ -18,12 +18,14 @@ m s³ + B_h s² + K_h s + K_v is stable only for K_v < B_h K_h / m; the defaults
 least 5 on either setup, and with them the same hand stops both a frictionless and an uncompensated
 device at the marker.
 
-The hand's mass m_h moves rigidly with the grip; the experimenter also carries its own weight on an
-inclined stage. The force sensor between hand and grip then reads
+The hand's mass m_h moves rigidly with the grip; the experimenter also carries its own weight
+(vertical on Setup B; across Setup A's horizontal screw). The force on the sensor between hand and
+grip is then
 
     f_e = f_drive − m_h a,
 
-the drive minus what accelerating the hand's own mass takes (a: the grip's acceleration). The plan
+the drive minus what accelerating the hand's own mass takes (a: the grip's acceleration); the
+sensor's reading adds its noise and bandwidth (:mod:`sims.sensor`). The plan
 is computed once for the whole session (:func:`plan_session`), so the control loop only evaluates
 the impedance.
 """

@@ -1,7 +1,8 @@
 """The closed loop: plant, controller and experimenter, one control tick at a time.
 
 Per tick: read the encoders, step the compensator, add the controller's own terms (gravity
-compensation), read the grip, step the experimenter, log, then hold it all for one period.
+compensation), read the grip, step the experimenter, read the force sensor, hand the command to
+the plant (which applies it after its actuation delay) and hold it all for one period, log.
 Every logged field is named once, in :data:`LOGGED`: where its per-tick value comes from and its
 topic and field in :mod:`sims.log`; the per-tick record is packed and unpacked from that table.
 """
@@ -37,9 +38,9 @@ LOGGED = {
     "tr": ("/truth", "transmission_force"),
     "fr": ("/truth", "friction_force"),
     "xm": ("/truth", "motor_position"),
-    "u": ("/truth", "actuator_force"),
+    "ua": ("/truth", "actuator_force"),
 }
-_ARGS = "p, f, comp, fe, x, v, tr, fr, xm, u"
+_ARGS = "p, f, comp, fe, x, v, tr, fr, xm, ua"
 # One flat tuple of floats a tick (cheap to build, and untracked by the garbage collector), and
 # the same values grouped per field (to learn the widths): both generated from LOGGED, so that
 # no column order is kept by hand. (As collections.namedtuple, code generated with eval.)
@@ -85,6 +86,7 @@ def closed_loop(
     append, pack = rows.append, _pack
     step, command, drive, sensor = comp.step, ctrl.command, hand.drive, hand.sensor
     encoder, grip, truth, apply = plant.encoder_reading, plant.grip_state, plant.truth, plant.apply
+    read = session.force_sensor.read
     ctrl.reset(encoder())
     d_prev, v_prev, zeros = [0.0] * na, [0.0] * na, [0.0] * na
     every = max(1, round(1.0 / period_s))
@@ -95,12 +97,12 @@ def closed_loop(
         u = command(f, p)
         x, v = grip()
         d = drive(k, x, v)
-        fe = sensor(d_prev, v_prev, v) if k else zeros
+        fe = read(k, sensor(d_prev, v_prev, v) if k else zeros)
         tr, fr, xm = truth()
+        ua = apply(u, [d[j] + support[j] for j in range(na)])
         if widths is None:
-            widths = [len(g) for g in _group(p, f, comp, fe, x, v, tr, fr, xm, u)]
-        append(pack(p, f, comp, fe, x, v, tr, fr, xm, u))
-        apply(u, [d[j] + support[j] for j in range(na)])
+            widths = [len(g) for g in _group(p, f, comp, fe, x, v, tr, fr, xm, ua)]
+        append(pack(p, f, comp, fe, x, v, tr, fr, xm, ua))
         d_prev, v_prev = d, v
         if progress is not None and k % every == 0:
             progress.update(t)

@@ -26,6 +26,7 @@ from sims.config import ConfigError
 from sims.hand import ExperimenterParams, HoldParams
 from sims.plants.setup_a import SetupAParams
 from sims.plants.setup_b import SetupBParams
+from sims.sensor import ForceSensorParams
 
 __all__ = [
     "MOVES_PER_CYCLE",
@@ -34,11 +35,14 @@ __all__ = [
     "compensator",
     "experiment_spec",
     "experimenter_params",
+    "force_sensor_params",
+    "gravity_model_mass_error",
     "plant_params",
     "sec6_experimenter",
     "setup_a_params",
     "setup_b_params",
     "true_friction_laws",
+    "true_static_levels",
 ]
 
 #: Movements per Sec. 5 cycle: Setup A goes there and back, Setup B round a square.
@@ -48,6 +52,16 @@ MOVES_PER_CYCLE = {"A": 2, "B": 4}
 def setup_a_params(config: Mapping) -> SetupAParams:
     """Setup A's plant parameters."""
     return SetupAParams(**config["setup_a"]["plant"], control_period_s=config["control_period_s"])
+
+
+def force_sensor_params(config: Mapping) -> ForceSensorParams:
+    """The force sensor's noise and bandwidth (both setups carry the same sensor, Sec. 2.1)."""
+    return ForceSensorParams(**config["force_sensor"])
+
+
+def gravity_model_mass_error(config: Mapping) -> float:
+    """Setup B's controller: its gravity model's masses relative to the arm's, minus one."""
+    return config["setup_b"]["controller"]["gravity_model_mass_error"]
 
 
 def setup_b_params(config: Mapping) -> SetupBParams:
@@ -66,6 +80,13 @@ def plant_params(config: Mapping, setup: str) -> SetupAParams | SetupBParams:
 def true_friction_laws(config: Mapping, setup: str) -> tuple[FrictionLaw, ...]:
     """The plant's friction per joint as eq. (1) sees it from the actuator (ground truth)."""
     return plant_params(config, setup).friction_laws()
+
+
+def true_static_levels(config: Mapping, setup: str) -> tuple[tuple[float, float], ...]:
+    """The plant's breakaway levels (S_p, S_n) per joint (equal to F_p, F_n without stiction)."""
+    params = plant_params(config, setup)
+    axes = (params.axis_friction(),) if setup == "A" else params.joint_friction()
+    return tuple((f.static_positive, f.static_negative) for f in axes)
 
 
 def experimenter_params(config: Mapping, setup: str = "A") -> ExperimenterParams:

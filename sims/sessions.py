@@ -7,7 +7,6 @@ One builder per setup (:data:`BUILDERS`), each taking the experiment as data
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
@@ -16,10 +15,18 @@ import numpy as np
 from sims.compensator import FrictionLaw
 from sims.controller import ArmModel, Controller, LockedJoints
 from sims.hand import Experimenter, SessionPlan, plan_session
-from sims.params import ExperimentSpec, compensator, experiment_spec, plant_params
+from sims.params import (
+    ExperimentSpec,
+    compensator,
+    experiment_spec,
+    force_sensor_params,
+    gravity_model_mass_error,
+    plant_params,
+)
 from sims.plants.base import Plant
 from sims.plants.setup_a import SetupA, SetupAParams
 from sims.plants.setup_b import SetupB, SetupBParams
+from sims.sensor import ForceSensor
 
 __all__ = ["BUILDERS", "Device", "Session", "build_session", "start_device"]
 
@@ -46,11 +53,14 @@ def _start_a(params: SetupAParams, hand_mass_kg: float) -> Device:
     return Device(plant, None, inertia)
 
 
-def _start_b(params: SetupBParams, hand_mass_kg: float, grip_m, guess_rad) -> Device:
+def _start_b(
+    params: SetupBParams, hand_mass_kg: float, grip_m, guess_rad, mass_error: float
+) -> Device:
     """Setup B with the hand's mass at the grip, at rest at ``grip_m`` (springs carrying the
     arm's weight as the controller's model computes it), and the experimenter's learned inertia
-    there: the arm's Cartesian inertia at the start (rotors in) plus the hand's."""
-    model = ArmModel(params)
+    there: the arm's Cartesian inertia at the start (rotors in) plus the hand's. The controller's
+    model has its masses off by ``mass_error`` (a fraction)."""
+    model = ArmModel(params, mass_error)
     try:
         plant = SetupB(params, extra_grip_mass_kg=hand_mass_kg)
     except BaseException:
@@ -79,7 +89,7 @@ def start_device(
     exp = config["setup_b"]["experiment"]
     grip_m = exp["first_corner_m"] if grip_m is None else grip_m
     guess_rad = exp["initial_guess_rad"] if guess_rad is None else guess_rad
-    return _start_b(params, hand_mass_kg, grip_m, guess_rad)
+    return _start_b(params, hand_mass_kg, grip_m, guess_rad, gravity_model_mass_error(config))
 
 
 def controller_of(device: Device, comp) -> Controller:
@@ -95,7 +105,8 @@ class Session:
     """What one closed-loop run needs: the plant, its controller, the experimenter and its plan.
 
     ``weight_support_n`` is the force with which the experimenter carries its own hand's weight
-    (applied at the grip, not felt at the sensor).
+    (applied at the grip, not felt at the sensor); ``force_sensor`` turns the force the hand
+    applies into the sensor's reading (:mod:`sims.sensor`).
     """
 
     plant: Plant
@@ -103,6 +114,7 @@ class Session:
     hand: Experimenter
     plan: SessionPlan
     weight_support_n: list[float]
+    force_sensor: ForceSensor
 
     def close(self) -> None:
         """Release the plant's and the controller's physics clients."""
@@ -113,11 +125,16 @@ class Session:
 
 
 def _weight_support(params, hand_mass_kg: float) -> list[float]:
-    """The force (per grip axis) that carries the hand's own weight: along Setup A's incline,
-    vertical on Setup B."""
+    """The force (per grip axis) that carries the hand's own weight: none along Setup A's
+    horizontal screw, vertical on Setup B."""
     if isinstance(params, SetupAParams):
-        return [hand_mass_kg * params.gravity_m_per_s2 * math.sin(params.incline_rad)]
+        return [0.0]
     return [0.0, 0.0, hand_mass_kg * params.gravity_m_per_s2]
+
+
+def _sensor(config: Mapping, plan: SessionPlan, n_axes: int, seed: int) -> ForceSensor:
+    period = config["control_period_s"]
+    return ForceSensor(force_sensor_params(config), period, n_axes, len(plan.time_s), seed)
 
 
 def _plan(config: Mapping, spec: ExperimentSpec, seed: int) -> SessionPlan:
@@ -133,7 +150,8 @@ def build_a(config: Mapping, spec: ExperimentSpec, case: str, seed: int, identif
     device = _start_a(plant_params(config, "A"), m_h)
     hand = Experimenter(spec.hand, plan, device.learned_inertia, spec.hold)
     support = _weight_support(device.plant.params, m_h)
-    return Session(device.plant, controller_of(device, comp), hand, plan, support)
+    sensor = _sensor(config, plan, device.plant.n_axes, seed)
+    return Session(device.plant, controller_of(device, comp), hand, plan, support, sensor)
 
 
 def build_b(config: Mapping, spec: ExperimentSpec, case: str, seed: int, identified) -> Session:
@@ -156,10 +174,12 @@ def build_b(config: Mapping, spec: ExperimentSpec, case: str, seed: int, identif
             period,
         )
     params = plant_params(config, "B")
-    device = _start_b(params, m_h, spec.markers[0], spec.initial_guess_rad)
+    error = gravity_model_mass_error(config)
+    device = _start_b(params, m_h, spec.markers[0], spec.initial_guess_rad, error)
     hand = Experimenter(spec.hand, plan, device.learned_inertia, spec.hold)
     support = _weight_support(params, m_h)
-    return Session(device.plant, controller_of(device, comp), hand, plan, support)
+    sensor = _sensor(config, plan, device.plant.n_axes, seed)
+    return Session(device.plant, controller_of(device, comp), hand, plan, support, sensor)
 
 
 #: Setup → its session builder.

@@ -32,9 +32,17 @@ def test_fit_recovers_a_known_law_exactly():
     assert law.phi(0.3) == pytest.approx(12) and law.phi(-0.8) == pytest.approx(-32)
 
 
+def ideal():
+    """The default config with every realism knob off (sims.realism): the compensator's model."""
+    from sims.realism import variant_config
+
+    return variant_config(load(), "ideal")
+
+
 def test_identification_recovers_setup_a():
-    """Setup A's identified F_p and F_n within 3 %, Φ within 5 % of its range (issue #7)."""
-    config = load()
+    """On the ideal plant, Setup A's identified F_p and F_n within 3 %, Φ within 5 % of its
+    range (issue #7)."""
+    config = ideal()
     p = setup_a_params(config)
     truth = FrictionLaw(
         p.friction_positive_n,
@@ -51,7 +59,8 @@ def test_identification_recovers_setup_a():
 
 @pytest.mark.parametrize("joint", [0, 1, 2])
 def test_identification_recovers_setup_b(joint):
-    config = load()
+    """On the ideal plant, each joint's F_p = F_n within 3 % and Φ within 5 %."""
+    config = ideal()
     p = setup_b_params(config)
     f = p.friction_nm[joint]
     truth = FrictionLaw(f, f, PiecewiseLinear.linear(p.viscous_friction_nm_s_per_rad[joint]))
@@ -60,6 +69,18 @@ def test_identification_recovers_setup_b(joint):
     assert law.positive == pytest.approx(f, rel=0.03)
     assert law.negative == pytest.approx(f, rel=0.03)
     assert phi_error_fraction(law, truth, pairs["velocity"].abs().max()) < 0.05
+
+
+@pytest.mark.parametrize(("setup", "joint"), [("A", 0), ("B", 0), ("B", 1), ("B", 2)])
+def test_identification_keeps_working_with_the_realism_knobs_on(setup, joint):
+    """With stiction, the delay and (Setup B) the gravity model's 5 % mass error on, the
+    identified Coulomb levels stay within 10 % of the true ones: the stiction lies below the
+    identification's speeds, and the gravity error shows as an asymmetry on joint 1 (README)."""
+    config = load()
+    laws = (setup_a_params if setup == "A" else setup_b_params)(config).friction_laws()
+    law = fit_friction_law(identify(setup, config, joint))
+    assert law.positive == pytest.approx(laws[joint].positive, rel=0.10)
+    assert law.negative == pytest.approx(laws[joint].negative, rel=0.10)
 
 
 def test_ramp_staircase_setup_a():

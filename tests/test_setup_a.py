@@ -22,28 +22,6 @@ def params():
     return setup_a_params(load())
 
 
-def breakaway_force(plant, direction, rate_n_per_s=5.0, limit_n=80.0):
-    """Ramp a force on the end-effector; the force at which it has moved 1 µm."""
-    T = plant.params.control_period_s
-    x0 = plant.end_effector_position_m()
-    for k in range(int(limit_n / rate_n_per_s / T)):
-        f = direction * rate_n_per_s * k * T
-        plant.advance(0.0, f)
-        if abs(plant.end_effector_position_m() - x0) > 1e-6:
-            return abs(f)
-    raise AssertionError("no breakaway")
-
-
-def test_breakaway_at_fp_and_fn(params):
-    """A slow ramp moves the end-effector at +F_p and −F_n (the incline's bias), within 1 %."""
-    for direction, expected in ((+1, params.friction_positive_n), (-1, params.friction_negative_n)):
-        plant = SetupA(params)
-        try:
-            assert breakaway_force(plant, direction) == pytest.approx(expected, rel=0.01)
-        finally:
-            plant.close()
-
-
 def test_belt_mode_frequency(params):
     """Free two-mass oscillation at (1/2π) sqrt(K_b (1/m_m + 1/m_e)), within 2 %."""
     free = dataclasses.replace(

@@ -1,6 +1,7 @@
 """The workflow's smoke run end to end, in a temporary directory."""
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -108,12 +109,40 @@ def test_dry_run_of_the_default_config_is_consistent():
     assert done.returncode == 0, done.stderr[-2000:]
 
 
+def test_dry_run_of_the_realism_target_is_consistent():
+    """`snakemake -n realism`: one config and one nested claims run per variant, then the table
+    and the figure."""
+    from sims.realism import VARIANTS
+
+    done = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "realism", "--quiet", "rules"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr
+    counts = dict(re.findall(r"^(realism\w*)\s+(\d+)$", done.stdout, flags=re.M))
+    assert counts["realism_config"] == counts["realism_claims"] == str(len(VARIANTS))
+    assert counts["realism_table"] == counts["realism_figure"] == "1"
+
+
 def test_readme_shows_the_committed_claims():
     """The README's claims table is results/claims.md's, as committed (CI checks that one)."""
     readme = (ROOT / "README.md").read_text()
     claims = (ROOT / "results" / "claims.md").read_text()
     block = readme.split("<!-- claims:start -->")[1].split("<!-- claims:end -->")[0].strip()
     assert block == claims[claims.index("| id |") :].strip()
+
+
+def test_readme_shows_the_committed_realism_table():
+    """The README's realism table is results/tables/realism.csv's (analysis.realism.markdown)."""
+    from analysis.realism import markdown
+
+    table = pd.read_csv(ROOT / "results" / "tables" / "realism.csv", keep_default_na=False)
+    table["changed_vs_ideal"] = table["changed_vs_ideal"].astype(str) == "True"
+    readme = (ROOT / "README.md").read_text()
+    block = readme.split("<!-- realism:start -->")[1].split("<!-- realism:end -->")[0].strip()
+    assert block == markdown(table).strip()
 
 
 def _dry_run_jobs(work: Path, env: dict) -> str:

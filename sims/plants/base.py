@@ -8,11 +8,37 @@ are the controller's (:mod:`sims.controller`).
 
 from __future__ import annotations
 
+from collections import deque
 from typing import NamedTuple, Protocol
 
 from sims.compensator import FrictionLaw
 
-__all__ = ["Plant", "Truth"]
+__all__ = ["ActuationDelay", "Plant", "Truth"]
+
+
+class ActuationDelay:
+    """The actuator command of control tick k applied from tick k + d (servo amplifier and bus).
+
+    The line starts filled with the first command it is given (the controller ran before the
+    session began), and :meth:`clear` empties it (a plant's reset).
+    """
+
+    def __init__(self, ticks: int) -> None:
+        self.ticks = ticks
+        self._queue: deque | None = None
+
+    def __call__(self, command: list[float]) -> list[float]:
+        """Take tick k's command; return the one to apply at tick k."""
+        if self.ticks == 0:
+            return command
+        if self._queue is None:
+            self._queue = deque([list(command)] * self.ticks)
+        self._queue.append(list(command))
+        return self._queue.popleft()
+
+    def clear(self) -> None:
+        """Forget the commands in flight."""
+        self._queue = None
 
 
 class Truth(NamedTuple):
@@ -42,10 +68,12 @@ class Plant(Protocol):
         """Transmission and friction forces and the unquantised motor positions, per joint."""
 
     def friction_laws(self) -> tuple[FrictionLaw, ...]:
-        """The plant's friction per joint as eq. (1) describes it, seen from the actuator."""
+        """The kinetic part of the plant's friction per joint as eq. (1) describes it (F_p, F_n,
+        Φ; the breakaway levels are above it where the plant has stiction)."""
 
-    def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
-        """Hold these actuator forces and this force at the grip for one control period."""
+    def apply(self, actuation: list[float], grip_force_n: list[float]) -> list[float]:
+        """Hold this actuator command (after the plant's actuation delay) and this force at the
+        grip for one control period; return the actuator forces applied."""
 
     def close(self) -> None:
         """Release the physics client(s)."""

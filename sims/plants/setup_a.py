@@ -3,11 +3,12 @@
 Two bodies on prismatic joints in PyBullet (``setup_a.urdf`` in ``models/``): the motor side (the
 rotor's inertia reflected through the screw, m = J (2π/lead)²) and the end-effector (carriage, nut,
 screw, sensor and grip). The belt is a spring-damper between them, applied every physics step.
-Friction sits on the end-effector side and is realised by the engine: a velocity motor with target
-0 and maximum force F_c (Coulomb, sticks without creep) and the joint damping c (the straight Φ of
-Fig. 4a). The asymmetry F_p ≠ F_n of Fig. 4a is the end-effector's weight on an axis inclined by θ,
-m_e g sin θ = (F_p − F_n)/2, so that the actuator breaks it away at +F_p and −F_n; the incline is
-expressed by tilting gravity in the stage frame, in a direction the motor's axis does not see.
+Friction sits on the end-effector side and is realised by the engine (:mod:`sims.plants.friction`):
+a velocity motor held at 0 whose force limit follows the Stribeck curve from the breakaway level
+to the Coulomb level, a bias force that makes the levels differ per direction (F_p ≠ F_n, Fig. 4a),
+and the joint damping c (the straight Φ of Fig. 4a). The stage is horizontal: gravity acts across
+the screw. The actuator's force reaches the motor ``actuation_delay_ticks`` control periods after
+the controller computed it (servo amplifier and bus).
 
 Positions are along the stage in m (positive: away from the motor), forces in N.
 """
@@ -21,9 +22,9 @@ from importlib import resources
 import pybullet as pb
 
 from sims.checks import require_positive
-from sims.compensator import FrictionLaw, PiecewiseLinear
-from sims.config import ConfigError
-from sims.plants.base import Truth
+from sims.compensator import FrictionLaw
+from sims.plants.base import ActuationDelay, Truth
+from sims.plants.friction import AxisFriction, check_stiction
 
 MOTOR_JOINT = 0
 END_EFFECTOR_JOINT = 1
@@ -41,8 +42,11 @@ class SetupAParams:
     belt_damping_ratio: float
     friction_positive_n: float
     friction_negative_n: float
+    static_friction_positive_n: float
+    static_friction_negative_n: float
+    stribeck_velocity_m_per_s: float
     viscous_friction_n_s_per_m: float
-    gravity_m_per_s2: float
+    actuation_delay_ticks: int
     control_period_s: float
     physics_substeps: int
 
@@ -61,22 +65,22 @@ class SetupAParams:
             "belt_damping_ratio",
             "friction_positive_n",
             "friction_negative_n",
+            "static_friction_positive_n",
+            "static_friction_negative_n",
+            "stribeck_velocity_m_per_s",
             "viscous_friction_n_s_per_m",
-            "gravity_m_per_s2",
+            "actuation_delay_ticks",
         )
         require_positive("setup_a.plant", self, nonnegative, zero_ok=True)
-        bias = abs(self.friction_positive_n - self.friction_negative_n) / 2
-        if bias > 0 and bias >= self.coulomb_n:
-            raise ConfigError(
-                "setup_a.plant.friction_positive_n and friction_negative_n must be such that "
-                "|F_p − F_n|/2 < (F_p + F_n)/2 (the carriage must stick on its incline)"
-            )
-        if bias > 0 and bias > self.end_effector_mass_kg * self.gravity_m_per_s2:
-            raise ConfigError(
-                "setup_a.plant.friction_positive_n and friction_negative_n: (F_p − F_n)/2 = "
-                f"{bias:g} N exceeds the end-effector's weight m_e g = "
-                f"{self.end_effector_mass_kg * self.gravity_m_per_s2:g} N; no incline can "
-                "produce it"
+        for direction in ("positive", "negative"):
+            check_stiction(
+                "setup_a.plant",
+                f"static_friction_{direction}_n",
+                getattr(self, f"static_friction_{direction}_n"),
+                f"friction_{direction}_n",
+                getattr(self, f"friction_{direction}_n"),
+                "stribeck_velocity_m_per_s",
+                self.stribeck_velocity_m_per_s,
             )
 
     @property
@@ -89,18 +93,16 @@ class SetupAParams:
         """One encoder count at the end-effector: lead / counts (5 µm, Sec. 2.1)."""
         return self.screw_lead_m / self.encoder_counts_per_rev
 
-    @property
-    def coulomb_n(self) -> float:
-        """The symmetric Coulomb level F_c = (F_p + F_n)/2 realised by the velocity motor."""
-        return (self.friction_positive_n + self.friction_negative_n) / 2
-
-    @property
-    def incline_rad(self) -> float:
-        """θ with m_e g sin θ = (F_p − F_n)/2: the weight biases breakaway to +F_p / −F_n."""
-        bias = (self.friction_positive_n - self.friction_negative_n) / 2
-        if bias == 0:
-            return 0.0
-        return math.asin(bias / (self.end_effector_mass_kg * self.gravity_m_per_s2))
+    def axis_friction(self) -> AxisFriction:
+        """The end-effector's friction as the plant applies it (:mod:`sims.plants.friction`)."""
+        return AxisFriction(
+            self.friction_positive_n,
+            self.friction_negative_n,
+            self.static_friction_positive_n,
+            self.static_friction_negative_n,
+            self.stribeck_velocity_m_per_s,
+            self.viscous_friction_n_s_per_m,
+        )
 
     @property
     def reduced_mass_kg(self) -> float:
@@ -129,13 +131,8 @@ class SetupAParams:
 
     def friction_laws(self) -> tuple[FrictionLaw]:
         """F_p, F_n and the straight Φ(v) = c v of the end-effector (eq. 1), seen from the
-        actuator: the plant's true friction (the only place it is built)."""
-        law = FrictionLaw(
-            self.friction_positive_n,
-            self.friction_negative_n,
-            PiecewiseLinear.linear(self.viscous_friction_n_s_per_m),
-        )
-        return (law,)
+        actuator: the kinetic part of the plant's true friction."""
+        return (self.axis_friction().law(),)
 
 
 class SetupA:
@@ -146,8 +143,7 @@ class SetupA:
     params
         The plant's physical parameters.
     extra_end_effector_mass_kg
-        Mass rigidly attached to the end-effector, e.g. the experimenter's hand (its weight on the
-        incline is then the hand's to carry, see :mod:`sims.hand`).
+        Mass rigidly attached to the end-effector, e.g. the experimenter's hand.
     """
 
     n_joints = 1
@@ -165,10 +161,8 @@ class SetupA:
                 physicsClientId=cid,
             )
         pb.setTimeStep(params.physics_time_step_s, physicsClientId=cid)
-        theta = params.incline_rad
-        g = params.gravity_m_per_s2
-        # The stage frame: x along the screw (uphill positive), y the motor's fictitious axis.
-        pb.setGravity(-g * math.sin(theta), 0.0, -g * math.cos(theta), physicsClientId=cid)
+        # The stage frame: x along the screw, z up; the weight acts across the screw.
+        pb.setGravity(0.0, 0.0, -9.81, physicsClientId=cid)
         self.end_effector_mass_kg = params.end_effector_mass_kg + extra_end_effector_mass_kg
         for joint, mass in (
             (MOTOR_JOINT, params.motor_mass_kg),
@@ -194,23 +188,36 @@ class SetupA:
         pb.setJointMotorControl2(
             self.body, MOTOR_JOINT, pb.VELOCITY_CONTROL, force=0.0, physicsClientId=cid
         )
-        self.set_coulomb_friction(params.coulomb_n)
         self._kb = params.belt_stiffness_n_per_m
         self._cb = params.belt_damping_n_s_per_m
         self._res = params.encoder_resolution_m
         self._joints = [MOTOR_JOINT, END_EFFECTOR_JOINT]
         self._substeps = params.physics_substeps
+        self._delay = ActuationDelay(params.actuation_delay_ticks)
+        self.set_friction(params.axis_friction())
         self._state = self._read()
 
     # -- configuration -----------------------------------------------------------------------
+    def set_friction(self, friction: AxisFriction) -> None:
+        """The end-effector's friction from now on (the viscous part stays the configured one)."""
+        self._friction = friction
+        self._stiction = friction.has_stiction
+        self._limit, self._bias = friction.limit_and_bias(0.0)
+        self._set_limit(self._limit)
+
     def set_coulomb_friction(self, coulomb_n: float) -> None:
-        """The engine's Coulomb friction on the end-effector: a velocity motor held at 0."""
+        """Symmetric Coulomb friction at ``coulomb_n``, with no stiction (for tests)."""
+        level, c = coulomb_n, self.params.viscous_friction_n_s_per_m
+        self.set_friction(AxisFriction(level, level, level, level, 0.0, c))
+
+    def _set_limit(self, limit: float) -> None:
+        """The velocity motor held at 0 with this force limit."""
         pb.setJointMotorControl2(
             self.body,
             END_EFFECTOR_JOINT,
             pb.VELOCITY_CONTROL,
             targetVelocity=0.0,
-            force=coulomb_n,
+            force=limit,
             physicsClientId=self.client,
         )
 
@@ -222,6 +229,7 @@ class SetupA:
         ):
             pb.resetJointState(self.body, joint, x, 0.0, physicsClientId=self.client)
         self._state = self._read()
+        self._delay.clear()
 
     def close(self) -> None:
         """Disconnect the physics client."""
@@ -245,20 +253,27 @@ class SetupA:
             pb.stepSimulation,
             pb.TORQUE_CONTROL,
         )
+        friction, stiction, bias = self._friction, self._stiction, self._bias
         s = self._state
         for _ in range(self._substeps):
             (xm, vm, _, _), (xe, ve, _, _) = s
+            if stiction:
+                limit, bias = friction.limit_and_bias(ve)
+                if limit != self._limit:
+                    self._set_limit(limit)
+                    self._limit = limit
             belt = kb * (xm - xe) + cb * (vm - ve)
             setm(
                 body,
                 joints,
                 torque,
-                forces=(actuator_force_n - belt, belt + end_effector_force_n),
+                forces=(actuator_force_n - belt, belt + end_effector_force_n - bias),
                 physicsClientId=cid,
             )
             step(physicsClientId=cid)
             s = get(body, joints, physicsClientId=cid)
         self._state = s
+        self._bias = bias
 
     # -- accessors (of the state at the current control tick) -----------------------------------
     def motor_position_m(self) -> float:
@@ -287,12 +302,10 @@ class SetupA:
         return self._kb * (xm - xe) + self._cb * (vm - ve)
 
     def friction_force_n(self) -> float:
-        """The friction the engine applied on the end-effector during the last step.
-
-        The velocity motor's force plus the joint damping −c v; positive along +x.
-        """
+        """The friction the plant applied on the end-effector during the last step, positive
+        along +x: the velocity motor's force, the bias −β and the joint damping −c v."""
         _, ve, _, motor = self._state[1]
-        return motor - self.params.viscous_friction_n_s_per_m * ve
+        return motor - self._bias - self.params.viscous_friction_n_s_per_m * ve
 
     # -- the Plant interface (sims.plants.base) ---------------------------------------------------
     n_axes = 1
@@ -316,9 +329,13 @@ class SetupA:
         return Truth([self.belt_force_n()], [self.friction_force_n()], [self.motor_position_m()])
 
     def friction_laws(self) -> tuple[FrictionLaw]:
-        """The plant's true friction (eq. 1), :meth:`SetupAParams.friction_laws`."""
+        """The kinetic part of the plant's true friction (eq. 1), as
+        :meth:`SetupAParams.friction_laws`."""
         return self.params.friction_laws()
 
-    def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
-        """Advance one control period with this actuator force and this force at the grip."""
-        self.advance(actuation[0], grip_force_n[0])
+    def apply(self, actuation: list[float], grip_force_n: list[float]) -> list[float]:
+        """Advance one control period with this actuator command (applied after the actuation
+        delay) and this force at the grip; returns the actuator force applied."""
+        applied = self._delay(actuation)
+        self.advance(applied[0], grip_force_n[0])
+        return applied

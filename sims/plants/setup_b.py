@@ -2,11 +2,13 @@
 
 Each joint is elastic: a motor rotor carrying its reflected inertia N² J_m and a link on the same
 axis, coupled by a torsional spring-damper (the harmonic drive) applied every physics step. Friction
-sits on the link side and is realised by the engine: a velocity motor with target 0 and maximum
-torque F_c per link joint (Coulomb, F_p = F_n as Sec. 5.2) plus the joint damping c (a straight,
-symmetric Φ). Gravity acts; the controller (:mod:`sims.controller`) adds gravity compensation
-computed from the encoders with its own copy of the arm's model, as an industrial controller does.
-The hand's force acts at the grip, in the base frame.
+sits on the link side and is realised by the engine (:mod:`sims.plants.friction`): a velocity motor
+held at 0 per link joint whose torque limit follows the Stribeck curve from the breakaway level to
+the Coulomb level (F_p = F_n as Sec. 5.2), plus the joint damping c (a straight, symmetric Φ).
+Gravity acts; the controller (:mod:`sims.controller`) adds gravity compensation computed from the
+encoders with its own copy of the arm's model, as an industrial controller does. The hand's force
+acts at the grip, in the base frame. The rotors' torques arrive ``actuation_delay_ticks`` control
+periods after the controller computed them.
 
 Angles are on the link side in rad (the rotor's coordinate is θ_m / N), torques in N·m.
 """
@@ -21,8 +23,9 @@ import numpy as np
 import pybullet as pb
 
 from sims.checks import require_positive
-from sims.compensator import FrictionLaw, PiecewiseLinear
-from sims.plants.base import Truth
+from sims.compensator import FrictionLaw
+from sims.plants.base import ActuationDelay, Truth
+from sims.plants.friction import AxisFriction, check_stiction
 
 LINK_JOINTS = (0, 1, 2)
 GRIP_LINK = 3
@@ -39,7 +42,10 @@ class SetupBParams:
     joint_stiffness_nm_per_rad: tuple[float, float, float]
     joint_damping_ratio: float
     friction_nm: tuple[float, float, float]
+    static_friction_nm: tuple[float, float, float]
+    stribeck_velocity_rad_per_s: float
     viscous_friction_nm_s_per_rad: tuple[float, float, float]
+    actuation_delay_ticks: int
     gravity_m_per_s2: float
     solver_inner_iterations: int
     control_period_s: float
@@ -64,12 +70,25 @@ class SetupBParams:
             self,
             (
                 "friction_nm",
+                "static_friction_nm",
+                "stribeck_velocity_rad_per_s",
                 "viscous_friction_nm_s_per_rad",
+                "actuation_delay_ticks",
                 "joint_damping_ratio",
                 "gravity_m_per_s2",
             ),
             zero_ok=True,
         )
+        for static, kinetic in zip(self.static_friction_nm, self.friction_nm, strict=True):
+            check_stiction(
+                "setup_b.plant",
+                "static_friction_nm",
+                static,
+                "friction_nm",
+                kinetic,
+                "stribeck_velocity_rad_per_s",
+                self.stribeck_velocity_rad_per_s,
+            )
 
     @property
     def reflected_inertia_kg_m2(self) -> tuple[float, ...]:
@@ -86,13 +105,22 @@ class SetupBParams:
         """The PyBullet step: the control period over the number of substeps."""
         return self.control_period_s / self.physics_substeps
 
-    def friction_laws(self) -> tuple[FrictionLaw, ...]:
-        """F_p = F_n and the straight Φ(ω) = c ω of each link (eq. 1): the plant's true friction
-        (the only place it is built)."""
+    def joint_friction(self) -> tuple[AxisFriction, ...]:
+        """Each link's friction as the plant applies it (:mod:`sims.plants.friction`)."""
         return tuple(
-            FrictionLaw(f, f, PiecewiseLinear.linear(c))
-            for f, c in zip(self.friction_nm, self.viscous_friction_nm_s_per_rad, strict=True)
+            AxisFriction(f, f, s, s, self.stribeck_velocity_rad_per_s, c)
+            for f, s, c in zip(
+                self.friction_nm,
+                self.static_friction_nm,
+                self.viscous_friction_nm_s_per_rad,
+                strict=True,
+            )
         )
+
+    def friction_laws(self) -> tuple[FrictionLaw, ...]:
+        """F_p = F_n and the straight Φ(ω) = c ω of each link (eq. 1): the kinetic part of the
+        plant's true friction."""
+        return tuple(f.law() for f in self.joint_friction())
 
 
 def load_arm(client: int) -> int:
@@ -175,11 +203,12 @@ class SetupB:
         pb.setJointMotorControlArray(
             self.body, ROTOR_JOINTS, pb.VELOCITY_CONTROL, forces=[0.0] * 3, physicsClientId=cid
         )
-        self.set_coulomb_friction(params.friction_nm)
         self._joints = [*LINK_JOINTS, *ROTOR_JOINTS]
         self._k = list(params.joint_stiffness_nm_per_rad)
         self._res = params.encoder_resolution_rad
         self._substeps = params.physics_substeps
+        self._delay = ActuationDelay(params.actuation_delay_ticks)
+        self.set_friction(params.joint_friction())
         self.reset((0.0, 0.0, 0.0))
 
     # -- configuration ---------------------------------------------------------------------------
@@ -195,14 +224,30 @@ class SetupB:
             out.append(2 * self.params.joint_damping_ratio * math.sqrt(self._k[i] * mu))
         return out
 
+    def set_friction(self, friction: tuple[AxisFriction, ...]) -> None:
+        """Each link's friction from now on."""
+        self._friction = friction
+        self._stiction = any(f.has_stiction for f in friction)
+        levels = [f.limit_and_bias(0.0) for f in friction]
+        self._limits = [lb[0] for lb in levels]
+        self._bias = [lb[1] for lb in levels]
+        self._set_limits(self._limits)
+
     def set_coulomb_friction(self, friction_nm) -> None:
-        """The engine's Coulomb friction on each link joint: velocity motors held at 0."""
+        """Symmetric Coulomb friction per link at these levels, with no stiction (for tests)."""
+        c = self.params.viscous_friction_nm_s_per_rad
+        self.set_friction(
+            tuple(AxisFriction(f, f, f, f, 0.0, ci) for f, ci in zip(friction_nm, c, strict=True))
+        )
+
+    def _set_limits(self, limits: list[float]) -> None:
+        """The links' velocity motors held at 0 with these torque limits."""
         pb.setJointMotorControlArray(
             self.body,
             LINK_JOINTS,
             pb.VELOCITY_CONTROL,
             targetVelocities=[0.0] * 3,
-            forces=list(friction_nm),
+            forces=list(limits),
             physicsClientId=self.client,
         )
 
@@ -228,6 +273,7 @@ class SetupB:
                 pb.resetJointState(self.body, j, q, 0.0, physicsClientId=self.client)
         self._state = self._read()
         self._grip = None
+        self._delay.clear()
         # The drives' damping gives ζ to each joint's two-inertia mode at this pose.
         self._c = self._spring_damping()
 
@@ -263,6 +309,8 @@ class SetupB:
         torque, world = pb.TORQUE_CONTROL, pb.WORLD_FRAME
         grip_at = self._grip_position
         force = tuple(grip_force_n)
+        friction, stiction = self._friction, self._stiction
+        b0, b1, b2 = self._bias
         s = self._state
         for _ in range(self._substeps):
             (
@@ -273,6 +321,15 @@ class SetupB:
                 (r1, v1, _, _),
                 (r2, v2, _, _),
             ) = s
+            if stiction:
+                (l0, b0), (l1, b1), (l2, b2) = (
+                    friction[0].limit_and_bias(w0),
+                    friction[1].limit_and_bias(w1),
+                    friction[2].limit_and_bias(w2),
+                )
+                if [l0, l1, l2] != self._limits:
+                    self._limits = [l0, l1, l2]
+                    self._set_limits(self._limits)
             t0 = k0 * (r0 - q0) + c0 * (v0 - w0)
             t1 = k1 * (r1 - q1) + c1 * (v1 - w1)
             t2 = k2 * (r2 - q2) + c2 * (v2 - w2)
@@ -280,13 +337,14 @@ class SetupB:
                 body,
                 joints,
                 torque,
-                forces=(t0, t1, t2, u0 - t0, u1 - t1, u2 - t2),
+                forces=(t0 - b0, t1 - b1, t2 - b2, u0 - t0, u1 - t1, u2 - t2),
                 physicsClientId=cid,
             )
             push(body, GRIP_LINK, force, grip_at, world, physicsClientId=cid)
             step(physicsClientId=cid)
             s = get(body, joints, physicsClientId=cid)
         self._state = s
+        self._bias = [b0, b1, b2]
         self._grip = None
 
     # -- accessors (of the state at the current control tick) -------------------------------------
@@ -328,9 +386,9 @@ class SetupB:
         ]
 
     def friction_torque_nm(self) -> list[float]:
-        """The friction the engine applied on each link: velocity motor plus joint damping."""
-        c = self.params.viscous_friction_nm_s_per_rad
-        return [self._state[i][3] - c[i] * self._state[i][1] for i in range(3)]
+        """The friction the plant applied on each link: velocity motor, bias and joint damping."""
+        c, b = self.params.viscous_friction_nm_s_per_rad, self._bias
+        return [self._state[i][3] - b[i] - c[i] * self._state[i][1] for i in range(3)]
 
     # -- the Plant interface (sims.plants.base) ---------------------------------------------------
     @property
@@ -357,20 +415,25 @@ class SetupB:
         k0, k1, k2 = self._k
         c0, c1, c2 = self._c
         d0, d1, d2 = self.params.viscous_friction_nm_s_per_rad
+        b0, b1, b2 = self._bias
         return Truth(
             [
                 k0 * (r0 - q0) + c0 * (v0 - w0),
                 k1 * (r1 - q1) + c1 * (v1 - w1),
                 k2 * (r2 - q2) + c2 * (v2 - w2),
             ],
-            [m0 - d0 * w0, m1 - d1 * w1, m2 - d2 * w2],
+            [m0 - b0 - d0 * w0, m1 - b1 - d1 * w1, m2 - b2 - d2 * w2],
             [r0, r1, r2],
         )
 
     def friction_laws(self) -> tuple[FrictionLaw, ...]:
-        """The plant's true friction (eq. 1), :meth:`SetupBParams.friction_laws`."""
+        """The kinetic part of the plant's true friction (eq. 1), as
+        :meth:`SetupBParams.friction_laws`."""
         return self.params.friction_laws()
 
-    def apply(self, actuation: list[float], grip_force_n: list[float]) -> None:
-        """Advance one control period with these rotor torques and this force at the grip."""
-        self.advance(actuation, grip_force_n)
+    def apply(self, actuation: list[float], grip_force_n: list[float]) -> list[float]:
+        """Advance one control period with these rotor torque commands (applied after the
+        actuation delay) and this force at the grip; returns the torques applied."""
+        applied = self._delay(actuation)
+        self.advance(applied, grip_force_n)
+        return applied

@@ -32,12 +32,12 @@ identification:
     max_duration_s: 20.0                 # chosen: a bound on the ramp test
   setup_a:
     amplitude: 0.02                      # (m) chosen: a limited range, as [10]; peak speeds 0.06–0.5 m/s
-    position_gain: 5.0e+4                # (N/m) chosen: stiff tracking on the motor side
-    velocity_gain: 500.0                 # (N s/m) chosen: damping ratio about 0.5 with the 4 kg moving
+    position_gain: 1.0e+4                # (N/m) chosen: the stiffest tracking that the velocity gain below leaves stable
+    velocity_gain: 100.0                 # (N s/m) chosen: with the 1-tick actuation delay (1.5 ms with the hold) the velocity feedback lags 112° at the 207 Hz belt mode, a negative damping 0.37 k_d that the belt's own 78 N s/m must exceed (k_d < 200); 500 destabilised it
   setup_b:
     amplitude: [0.05, 0.05, 0.05]        # (rad) chosen: a limited range; peak speeds 0.16–1.3 rad/s
-    position_gain: 2000.0                # (N m/rad) chosen: stiff tracking on the motor side
-    velocity_gain: 50.0                  # (N m s/rad) chosen: well damped with the arm's inertia
+    position_gain: 500.0                 # (N m/rad) chosen: as stiff as the velocity gain below allows
+    velocity_gain: 5.0                   # (N m s/rad) chosen: as Setup A's, the drives' own damping (≈ 3 N m s/rad for joint 0) must exceed the lagging velocity feedback's negative damping at the 113–220 Hz joint modes; 50 destabilised them
 
 figures:
   fig06_first_window: 30      # chosen: Fig. 6's "typical cycle" is the one starting at beat 30, mid-session
@@ -54,8 +54,11 @@ setup_a:
     belt_damping_ratio: 0.03             # chosen: rubber timing belts damp their mode by a few %
     friction_positive_n: 35.0            # chosen: tens of N for a 200 W ball-screw stage (see README); F_p > F_n as Fig. 4(a)
     friction_negative_n: 25.0            # chosen: as above, asymmetric by ±5 N about 30 N
+    static_friction_positive_n: 52.5     # S_p = 1.5 F_p: the static/Coulomb ratio of Canudas de Wit et al. 1995 (IEEE TAC 40(3)) and Olsson et al. 1998; not a measurement of this stage (README)
+    static_friction_negative_n: 37.5     # S_n = 1.5 F_n, as above
+    stribeck_velocity_m_per_s: 0.001     # v_s of the same sources (1 mm/s)
     viscous_friction_n_s_per_m: 50.0     # chosen: Φ(v) = c v, straight as Fig. 4(a); 15 N at the hand's 0.3 m/s peak speed
-    gravity_m_per_s2: 9.81               # standard gravity; with the masses it sets the incline that gives F_p ≠ F_n
+    actuation_delay_ticks: 1             # issue 15: a servo amplifier and bus apply tick k's command from tick k + 1
     physics_substeps: 4                  # chosen by the convergence check (README): 0.25 ms PyBullet steps
   compensator:
     stiffness_n_per_m: 1.2e+6             # K, Sec. 5.1
@@ -80,6 +83,9 @@ setup_b:
     joint_stiffness_nm_per_rad: [7.0e+4, 7.0e+4, 7.0e+4]  # chosen: K/K_j = 0.71 as Setup A's K/K_b; harmonic drives of this size 4–9e4 N m/rad
     joint_damping_ratio: 0.03                  # chosen: harmonic drives damp their joint mode by a few %
     friction_nm: [6.85, 9.56, 3.15]            # Sec. 5.2: F_p = F_n per joint
+    static_friction_nm: [10.275, 14.34, 4.725] # S = 1.5 F, as Setup A's (README): no harmonic-drive measurement in the sources at hand
+    stribeck_velocity_rad_per_s: 0.0025        # chosen: Setup A's 1 mm/s at the grip's ~0.4 m radius
+    actuation_delay_ticks: 1                   # issue 15: as Setup A's
     viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # chosen: a straight symmetric Φ equal to the Coulomb level at 1 rad/s
     gravity_m_per_s2: 9.81                     # standard gravity
     solver_inner_iterations: 10                # chosen: Bullet's default 1 lets the held arm creep by counts (README)
@@ -103,6 +109,12 @@ setup_b:
     square_side_m: 0.10                        # chosen: as Setup A's stroke
     first_corner_m: [0.35, -0.05, 0.30]        # chosen: in front of the arm, 3 cm below the shoulder, well inside the 0.53 m reach
     initial_guess_rad: [0.0, 0.8, 1.5]         # chosen: elbow up, the HP3J's usual working posture (seeds the IK)
+  controller:
+    gravity_model_mass_error: 0.05             # chosen: a CAD or catalogue mass model of a cast arm is good to about 5 %; the model heavier
+
+force_sensor:                            # the NITTA IFS-50M31A25-I25 of both setups (Sec. 2.1); no datasheet in the sources at hand
+  noise_sd_n: 0.1                        # chosen: ~1/2500 of a ~250 N range, the resolution class of strain-gauge 6-axis sensors of this size
+  bandwidth_hz: 500.0                    # chosen: first-order anti-aliasing at the Nyquist frequency of the 1 kHz sampling
 
 hand:
   metronome_hz: 0.667                    # Sec. 5.1

@@ -29,7 +29,7 @@ ANALYSIS_CODE = _code(analysis)
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
 #: that changing them does not rerun the sessions.
 ANALYSIS_ONLY = {"experiment": ("window_s",), "sec6": ("rest_window_s", "rest_band_m")}
-SIM_KEYS = ("control_period_s", "experiment", "sec6", "setup_a", "setup_b", "hand")
+SIM_KEYS = ("control_period_s", "experiment", "sec6", "setup_a", "setup_b", "hand", "force_sensor")
 
 
 def sim_config():

@@ -4,7 +4,7 @@ description: >
   beside it in workflow/config/default.yaml.
 type: object
 additionalProperties: false
-required: [control_period_s, experiment, setup_a, setup_b, hand]
+required: [control_period_s, experiment, setup_a, setup_b, hand, force_sensor]
 
 $defs:
   positive: {type: number, exclusiveMinimum: 0}
@@ -171,8 +171,8 @@ properties:
         default: {}
         properties:
           amplitude: {description: (m) Amplitude of the position cycles., $ref: "#/$defs/positive", default: 0.02}
-          position_gain: {description: (N/m) Position gain of the identification controller., $ref: "#/$defs/positive", default: 5.0e+4}
-          velocity_gain: {description: (N s/m) Velocity gain of the identification controller., $ref: "#/$defs/nonnegative", default: 500.0}
+          position_gain: {description: (N/m) Position gain of the identification controller., $ref: "#/$defs/positive", default: 1.0e+4}
+          velocity_gain: {description: (N s/m) Velocity gain of the identification controller., $ref: "#/$defs/nonnegative", default: 100.0}
       setup_b:
         description: Setup B's identification cycles (per joint, the others held).
         type: object
@@ -180,8 +180,8 @@ properties:
         default: {}
         properties:
           amplitude: {description: (rad) Amplitude of the position cycles per joint., $ref: "#/$defs/positive3", default: [0.05, 0.05, 0.05]}
-          position_gain: {description: (N m/rad) Position gain of the identification controller., $ref: "#/$defs/positive", default: 2000.0}
-          velocity_gain: {description: (N m s/rad) Velocity gain of the identification controller., $ref: "#/$defs/nonnegative", default: 50.0}
+          position_gain: {description: (N m/rad) Position gain of the identification controller., $ref: "#/$defs/positive", default: 500.0}
+          velocity_gain: {description: (N m s/rad) Velocity gain of the identification controller., $ref: "#/$defs/nonnegative", default: 5.0}
 
   figures:
     description: Settings of the figures only (they never rerun a simulation).
@@ -224,8 +224,11 @@ properties:
           - belt_damping_ratio
           - friction_positive_n
           - friction_negative_n
+          - static_friction_positive_n
+          - static_friction_negative_n
+          - stribeck_velocity_m_per_s
           - viscous_friction_n_s_per_m
-          - gravity_m_per_s2
+          - actuation_delay_ticks
           - physics_substeps
         properties:
           motor_rotor_inertia_kg_m2:
@@ -254,21 +257,35 @@ properties:
             $ref: "#/$defs/nonnegative"
             default: 0.03
           friction_positive_n:
-            description: (N) F_p, the breakaway force for motion in +x seen from the actuator.
+            description: (N) F_p, the Coulomb (kinetic) friction for motion in +x seen from the actuator.
             $ref: "#/$defs/nonnegative"
             default: 35.0
           friction_negative_n:
-            description: (N) F_n, the breakaway force magnitude for motion in −x.
+            description: (N) F_n, the Coulomb friction magnitude for motion in −x.
             $ref: "#/$defs/nonnegative"
             default: 25.0
+          static_friction_positive_n:
+            description: (N) S_p ≥ F_p, the breakaway (static) friction for motion in +x; S_p = F_p is eq. (1)'s friction, no stiction (sims.plants.friction).
+            $ref: "#/$defs/nonnegative"
+            default: 52.5
+          static_friction_negative_n:
+            description: (N) S_n ≥ F_n, the breakaway friction magnitude for motion in −x.
+            $ref: "#/$defs/nonnegative"
+            default: 37.5
+          stribeck_velocity_m_per_s:
+            description: (m/s) v_s, over which the breakaway level falls to the Coulomb level, exp(−(v/v_s)²); > 0 where S > F.
+            $ref: "#/$defs/nonnegative"
+            default: 0.001
           viscous_friction_n_s_per_m:
             description: (N s/m) c, the slope of the straight Φ(v) = c v (Fig. 4a).
             $ref: "#/$defs/nonnegative"
             default: 50.0
-          gravity_m_per_s2:
-            description: (m/s²) Gravity; with the end-effector's mass it sets the stage's incline.
-            $ref: "#/$defs/nonnegative"
-            default: 9.81
+          actuation_delay_ticks:
+            description: Control periods between the controller's command and the actuator's force (servo amplifier and bus); 0 applies it in the same period. At most 100.
+            type: integer
+            minimum: 0
+            maximum: 100
+            default: 1
           physics_substeps:
             description: "PyBullet steps per control period (the belt spring is applied at each); at most 64 (chosen: 16 µs at T = 1 ms, far finer than any convergence check needs)."
             type: integer
@@ -344,7 +361,7 @@ properties:
     description: Setup B, three harmonic-drive joints (S, L, U) of a MOTOMAN-HP3J-like arm.
     type: object
     additionalProperties: false
-    required: [plant, compensator, sec6, experiment]
+    required: [plant, compensator, sec6, experiment, controller]
     properties:
       plant:
         description: The plant's physical parameters (sims.plants.setup_b.SetupBParams); lists are per joint.
@@ -357,7 +374,10 @@ properties:
           - joint_stiffness_nm_per_rad
           - joint_damping_ratio
           - friction_nm
+          - static_friction_nm
+          - stribeck_velocity_rad_per_s
           - viscous_friction_nm_s_per_rad
+          - actuation_delay_ticks
           - gravity_m_per_s2
           - solver_inner_iterations
           - physics_substeps
@@ -384,9 +404,23 @@ properties:
             $ref: "#/$defs/nonnegative"
             default: 0.03
           friction_nm:
-            description: (N m) Coulomb friction F_p = F_n on each link.
+            description: (N m) Coulomb (kinetic) friction F_p = F_n on each link.
             $ref: "#/$defs/nonnegative3"
             default: [6.85, 9.56, 3.15]
+          static_friction_nm:
+            description: (N m) breakaway (static) friction S ≥ F on each link, both directions; S = F is eq. (1)'s friction, no stiction.
+            $ref: "#/$defs/nonnegative3"
+            default: [10.275, 14.34, 4.725]
+          stribeck_velocity_rad_per_s:
+            description: (rad/s) v_s of every link, over which the breakaway level falls to the Coulomb level; > 0 where S > F.
+            $ref: "#/$defs/nonnegative"
+            default: 0.0025
+          actuation_delay_ticks:
+            description: Control periods between the controller's command and the rotors' torques (servo amplifier and bus). At most 100.
+            type: integer
+            minimum: 0
+            maximum: 100
+            default: 1
           viscous_friction_nm_s_per_rad:
             description: (N m s/rad) slope c of the straight, symmetric Φ(ω) = c ω on each link.
             $ref: "#/$defs/nonnegative3"
@@ -502,6 +536,33 @@ properties:
             description: (rad) Link angles that seed the inverse kinematics (choose elbow up or down).
             $ref: "#/$defs/number3"
             default: [0.0, 0.8, 1.5]
+      controller:
+        description: Setup B's controller (sims.controller).
+        type: object
+        additionalProperties: false
+        required: [gravity_model_mass_error]
+        properties:
+          gravity_model_mass_error:
+            description: "The gravity model's masses relative to the arm's, minus one (0.05: the model 5 % heavier than the plant); between −0.5 and 0.5."
+            type: number
+            minimum: -0.5
+            maximum: 0.5
+            default: 0.05
+
+  force_sensor:
+    description: The force sensor between hand and grip on both setups (sims.sensor), as the analysis reads it.
+    type: object
+    additionalProperties: false
+    required: [noise_sd_n, bandwidth_hz]
+    properties:
+      noise_sd_n:
+        description: (N) standard deviation of the white noise on each axis at the output rate; 0 for none.
+        $ref: "#/$defs/nonnegative"
+        default: 0.1
+      bandwidth_hz:
+        description: (Hz) bandwidth of the first-order low-pass before sampling; 1e6 for none (at T = 1 ms it passes every tick's mean unchanged).
+        $ref: "#/$defs/positive"
+        default: 500.0
 
   hand:
     description: The simulated experimenter (sims.hand.ExperimenterParams).

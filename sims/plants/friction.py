@@ -1,0 +1,114 @@
+"""The friction a plant applies on one axis: Coulomb levels per direction, a breakaway (static)
+level above them falling to them over a Stribeck velocity, and viscous friction.
+
+    F_p(v) = F_p + (S_p − F_p) exp(−(v/v_s)²),   F_n(v) likewise,
+    f ∈ [−F_p(v), F_n(v)] − c v   (f: the friction force along +x; stuck while it can balance),
+
+the static + Coulomb + viscous model with the Stribeck curve of Armstrong-Hélouvry et al. (1994)
+and Canudas de Wit et al. (1995). The engine realises it exactly at rest, with no creep: a velocity
+motor held at 0 whose force limit is L(v) = (F_p(v) + F_n(v))/2, plus a bias force
+−β(v) = −(F_p(v) − F_n(v))/2 on the same axis, both set every physics step from the axis' velocity
+at the step's start; the joint damping c is the viscous term. The friction force the plant applied
+is then the motor's force − β − c v, which is what ``/truth`` logs.
+
+With S = F the model is eq. (1)'s family with a straight Φ: the compensator's own model.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from sims.compensator import FrictionLaw, PiecewiseLinear
+from sims.config import ConfigError
+
+__all__ = ["AxisFriction", "check_stiction"]
+
+
+def check_stiction(
+    section: str,
+    static_key: str,
+    static: float,
+    kinetic_key: str,
+    kinetic: float,
+    velocity_key: str,
+    velocity: float,
+) -> None:
+    """Raise :class:`ConfigError`, naming the keys, unless static ≥ kinetic and, where
+    static > kinetic, the Stribeck velocity is > 0."""
+    if static < kinetic:
+        raise ConfigError(
+            f"config key {section}.{static_key}: {static:g} is not allowed: the breakaway level "
+            f"must be at least the Coulomb level {section}.{kinetic_key} = {kinetic:g}"
+        )
+    if static > kinetic and not velocity > 0:
+        raise ConfigError(
+            f"config key {section}.{velocity_key}: {velocity:g} is not allowed: it must be > 0 "
+            f"where the breakaway level exceeds the Coulomb level ({static_key} {static:g} > "
+            f"{kinetic_key} {kinetic:g})"
+        )
+
+
+@dataclass(frozen=True)
+class AxisFriction:
+    """One axis' friction (N, or N·m on a joint; velocities in m/s or rad/s).
+
+    Parameters
+    ----------
+    positive, negative
+        F_p, F_n ≥ 0: the Coulomb (kinetic) levels for positive and negative velocity.
+    static_positive, static_negative
+        S_p ≥ F_p, S_n ≥ F_n: the breakaway levels.
+    stribeck_velocity
+        v_s > 0 where S ≠ F: the velocity over which the breakaway level falls to the Coulomb one.
+    viscous
+        c ≥ 0: the viscous slope, Φ(v) = c v.
+    """
+
+    positive: float
+    negative: float
+    static_positive: float
+    static_negative: float
+    stribeck_velocity: float
+    viscous: float
+
+    def __post_init__(self) -> None:
+        for name, static, kinetic in (
+            ("positive", self.static_positive, self.positive),
+            ("negative", self.static_negative, self.negative),
+        ):
+            if static < kinetic:
+                raise ConfigError(
+                    f"the static friction level {static:g} ({name} direction) must be at least "
+                    f"the Coulomb level {kinetic:g}"
+                )
+        if self.has_stiction and not self.stribeck_velocity > 0:
+            raise ConfigError(
+                f"the Stribeck velocity {self.stribeck_velocity:g} must be > 0 where the static "
+                "friction exceeds the Coulomb level"
+            )
+
+    @property
+    def has_stiction(self) -> bool:
+        """Whether the breakaway level exceeds the Coulomb level in either direction."""
+        return self.static_positive > self.positive or self.static_negative > self.negative
+
+    def limit_and_bias(self, v: float) -> tuple[float, float]:
+        """The velocity motor's force limit L(v) and the bias β(v) at velocity ``v``."""
+        if self.has_stiction:
+            g = math.exp(-((v / self.stribeck_velocity) ** 2))
+            fp = self.positive + (self.static_positive - self.positive) * g
+            fn = self.negative + (self.static_negative - self.negative) * g
+        else:
+            fp, fn = self.positive, self.negative
+        return (fp + fn) / 2, (fp - fn) / 2
+
+    def sliding_force(self, v: float) -> float:
+        """The friction force along +x while sliding at ``v`` ≠ 0: −F_p(v) − c v or F_n(v) − c v."""
+        limit, bias = self.limit_and_bias(v)
+        return (-limit if v > 0 else limit) - bias - self.viscous * v
+
+    def law(self) -> FrictionLaw:
+        """The kinetic part as eq. (1)'s law (F_p, F_n, Φ(v) = c v): what the compensator's model
+        can represent, and what the identification estimates."""
+        return FrictionLaw(self.positive, self.negative, PiecewiseLinear.linear(self.viscous))
