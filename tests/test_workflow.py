@@ -69,7 +69,10 @@ def test_every_target_exists(smoke):
     for setup in "AB":  # the compensated runs took the identified friction as input
         assert (smoke / "identified" / f"{setup}.json").exists()
     ident = pd.read_csv(smoke / "tables" / "identified_vs_true.csv")
-    assert len(ident) == 4 and (ident[["F_p_error_pct", "F_n_error_pct"]].abs() < 3).all().all()
+    # within 10 % with the realism knobs on (3 % on the ideal plant: tests/test_identify.py)
+    errors = ident[["F_p_error_pct", "F_n_error_pct"]].abs()
+    assert len(ident) == 4 and (errors < 10).all().all()
+    assert (ident["S_p_true"] >= ident["F_p_true"]).all()
     for setup in "AB":
         for case in ["NC", "C", "CD", "P", "PD"]:
             assert (smoke / "runs" / setup / "sec5" / case / "seed0.mcap").exists()
