@@ -6,7 +6,10 @@ Layout (one room per job):
 - :mod:`sims.controller` — what runs on the device's controller: compensator, gravity
   compensation, joint locks; sees only encoder readings;
 - :mod:`sims.plants` — the devices in PyBullet behind one interface
-  (:class:`sims.plants.base.Plant`), their URDFs in ``sims/plants/models``;
+  (:class:`sims.plants.base.Plant`), their URDFs in ``sims/plants/models``, the friction they
+  apply (:mod:`sims.plants.friction`: breakaway, Stribeck, Coulomb, viscous);
+- :mod:`sims.sensor` — the force sensor's bandwidth and noise; :mod:`sims.realism` — the realism
+  knobs and the configs that switch them;
 - :mod:`sims.hand` — the simulated experimenter;
 - :mod:`sims.params` — config → parameter objects, the experiment as data (the only reader of
   config sections);
