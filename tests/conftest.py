@@ -11,3 +11,17 @@ def assert_identical_logs(a, b) -> None:
     assert len(ma) == len(mb) > 0
     for (_, ca, xa), (_, cb, xb) in zip(ma, mb, strict=True):
         assert (ca.topic, xa.log_time, xa.data) == (cb.topic, xb.log_time, xb.data)
+
+
+def ramp_link_until_it_moves(plant, i: int, limit_nm: float, rate_nm_per_s: float = 2.0) -> float:
+    """Ramp the motor torque of Setup B's joint i (2 N m/s: slow against the joint mode) until
+    link i has moved 1 µrad; return the drive's spring torque then (N m)."""
+    T = plant.params.control_period_s
+    q0 = plant.link_angles_rad()[i]
+    for k in range(int(limit_nm / rate_nm_per_s / T)):
+        u = [0.0, 0.0, 0.0]
+        u[i] = rate_nm_per_s * k * T
+        plant.advance(u, [0.0, 0.0, 0.0])
+        if abs(plant.link_angles_rad()[i] - q0) > 1e-6:
+            return plant.spring_torque_nm()[i]
+    raise AssertionError("no breakaway")

@@ -7,6 +7,7 @@ import math
 
 import numpy as np
 import pytest
+from conftest import ramp_link_until_it_moves
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -211,17 +212,7 @@ def test_setup_b_breaks_away_at_its_static_level(b_params, i):
         own = b_params.joint_friction()[i]
         plant.set_friction(tuple(own if j == i else locked for j in range(3)))
         plant.lock_rotors(tuple(j != i for j in range(3)))
-        q0 = plant.link_angles_rad()[i]
-        rate, T = 2.0, b_params.control_period_s
-        for k in range(int(3 * b_params.static_friction_nm[i] / rate / T)):
-            u = [0.0, 0.0, 0.0]
-            u[i] = rate * k * T
-            plant.advance(u, [0.0, 0.0, 0.0])
-            if abs(plant.link_angles_rad()[i] - q0) > 1e-6:
-                break
-        else:
-            raise AssertionError("no breakaway")
-        torque = plant.spring_torque_nm()[i]
+        torque = ramp_link_until_it_moves(plant, i, 3 * b_params.static_friction_nm[i])
         assert torque == pytest.approx(b_params.static_friction_nm[i], rel=0.01)
     finally:
         plant.close()

@@ -5,7 +5,7 @@ import math
 
 import numpy as np
 import pytest
-from conftest import assert_identical_logs
+from conftest import assert_identical_logs, ramp_link_until_it_moves
 
 from sims.config import load
 from sims.controller import ArmModel
@@ -35,17 +35,8 @@ def test_breakaway_at_the_coulomb_level(params, i):
     try:
         plant.reset(POSE)
         only_joint(plant, i, params.friction_nm[i])
-        q0 = plant.link_angles_rad()[i]
-        rate, T = 2.0, params.control_period_s  # N m/s: slow against the joint mode
-        for k in range(int(3 * params.friction_nm[i] / rate / T)):
-            u = [0.0, 0.0, 0.0]
-            u[i] = rate * k * T
-            plant.advance(u, [0.0, 0.0, 0.0])
-            if abs(plant.link_angles_rad()[i] - q0) > 1e-6:
-                break
-        else:
-            raise AssertionError("no breakaway")
-        assert plant.spring_torque_nm()[i] == pytest.approx(params.friction_nm[i], rel=0.01)
+        torque = ramp_link_until_it_moves(plant, i, 3 * params.friction_nm[i])
+        assert torque == pytest.approx(params.friction_nm[i], rel=0.01)
     finally:
         plant.close()
 
