@@ -28,6 +28,9 @@ from sims.plants.friction import AxisFriction, check_stiction
 
 MOTOR_JOINT = 0
 END_EFFECTOR_JOINT = 1
+#: Standard gravity (m/s²). The stage is horizontal: gravity acts across the screw, so neither
+#: axis sees it (it is not a config key; Setup B's, which the arm does see, is).
+STANDARD_GRAVITY_M_PER_S2 = 9.81
 
 
 @dataclass(frozen=True)
@@ -162,7 +165,7 @@ class SetupA:
             )
         pb.setTimeStep(params.physics_time_step_s, physicsClientId=cid)
         # The stage frame: x along the screw, z up; the weight acts across the screw.
-        pb.setGravity(0.0, 0.0, -9.81, physicsClientId=cid)
+        pb.setGravity(0.0, 0.0, -STANDARD_GRAVITY_M_PER_S2, physicsClientId=cid)
         self.end_effector_mass_kg = params.end_effector_mass_kg + extra_end_effector_mass_kg
         for joint, mass in (
             (MOTOR_JOINT, params.motor_mass_kg),
