@@ -13,13 +13,20 @@
 #   results/tables/<setup>_sec6_{metrics,summary,ttests}.csv   the same for Sec. 6.2
 #   results/tables/identified_vs_true.csv        identified against true friction
 #   results/figures/figNN.{png,pdf}              one figure per target (fig03, fig04, fig06, ...)
-#   results/claims.{csv,md}                      the paper's claims checked (analysis.claims)
+#   results/tables/claims_paper.{csv,md}, claims_quantities.csv   the claims checked paper-style on
+#                                                this run (analysis.claims), and what each measured
+#   results/panel/m<k>/                          panel member k's whole run (its logs removed):
+#                                                config.yaml, outcome.json, tables/, identified/ (sims.panel)
+#   results/tables/panel_{members,verdicts,claims,correlation}.csv   the panel (analysis.panel)
+#   results/figures/panel_{verdicts,correlation}.{png,pdf}
+#   results/claims.{csv,md}                      the claims: paper-style and over the panel
 #   results/report.html                          snakemake --report results/report.html
 #
-#   results/realism/<variant>/claims.csv        the claims under one realism variant (sims.realism)
+#   results/realism/<variant>/tables/claims_paper.csv   the claims under one realism variant (sims.realism)
 #   results/tables/realism.csv, figures/realism.{png,pdf}   claims × realism variants
 #
-# Targets: all (default), claims, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
+# Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone),
+# claims, panel, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
 # each realism knob, six whole runs: not part of all); a smoke run: --configfile workflow/config/smoke.yaml
 # Every rule has the package code it runs as an input (workflow/rules/common.smk): editing sims/ or
 # analysis/ reruns what depends on it.
@@ -29,6 +36,7 @@ from snakemake.utils import min_version, validate
 
 from sims.config import ConfigError, coerce_cli_values
 from sims.config import validate as check_config
+from sims.panel import check_panel
 
 min_version("9.0")
 
@@ -36,9 +44,11 @@ min_version("9.0")
 configfile: "workflow/config/default.yaml"
 
 
-# A bad config is refused here, before any job, in one line naming the key (sims.config).
+# A bad config is refused here, before any job, in one line naming the key (sims.config), and so
+# is a panel whose ranges are bad or whose members the simulation cannot run (sims.panel).
 try:
     check_config(coerce_cli_values(config), workflow=True)
+    check_panel(config)
 except ConfigError as error:
     print(f"error: {error}", file=sys.stderr)
     sys.exit(2)
@@ -55,24 +65,41 @@ include: "workflow/rules/peaks.smk"
 include: "workflow/rules/stats.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
+include: "workflow/rules/panel.smk"
 include: "workflow/rules/realism.smk"
 
 
+PAPER = [
+    tables("A"),
+    tables("B"),
+    R("tables/identified_vs_true.csv"),
+    R("tables/claims_paper.csv"),
+    *[figure(f"fig{n:02d}") for n in (3, 4, 6, 7, 8, 9, 10, 11)],
+]
+
+
 rule all:
+    """The paper-style reproduction, then the panel and the claims table with both."""
     default_target: True
     input:
-        tables("A"),
-        tables("B"),
-        R("tables/identified_vs_true.csv"),
+        PAPER,
         R("claims.csv"),
-        figure("fig03"),
-        figure("fig04"),
-        figure("fig06"),
-        figure("fig07"),
-        figure("fig08"),
-        figure("fig09"),
-        figure("fig10"),
-        figure("fig11"),
+        figure("panel_verdicts"),
+        figure("panel_correlation"),
+
+
+rule paper:
+    """The paper-style reproduction alone: one experimenter on one device (member 0)."""
+    input:
+        PAPER,
+
+
+rule panel:
+    """The panel's tables and figures (issue 16)."""
+    input:
+        R("tables/panel_claims.csv"),
+        figure("panel_verdicts"),
+        figure("panel_correlation"),
 
 
 rule realism:

@@ -36,12 +36,16 @@ from analysis.rules import (
 
 __all__ = [
     "CLAIMS",
+    "RULE_TEXT",
     "Claim",
     "Outcome",
+    "Quantity",
     "Spec",
     "case_comparisons",
     "evaluate",
     "make_claims",
+    "measure",
+    "quantities_frame",
     "reversal_table",
     "time_step_sensitivity",
     "to_markdown",
@@ -57,14 +61,32 @@ DISPLAY = {"alpha_N": "α_N", "alpha_H": "α_H"}
 
 
 @dataclass(frozen=True)
+class Quantity:
+    """One inequality a claim makes, ``low < high``, with the values this run measured.
+
+    A comparison of cases has the two cases' means; a threshold claim has the measured value and
+    the threshold on the sides the claim puts them (``at least 6 N``: low = 6, high = the value).
+    The panel (:mod:`analysis.panel`) tests each one across members.
+    """
+
+    where: str
+    low: str
+    high: str
+    low_value: float
+    high_value: float
+
+
+@dataclass(frozen=True)
 class Outcome:
     """What a check found: the verdict, the measured numbers in words, the verdict under Welch's
-    t-test (None where no t-test is involved) and the sessions and windows behind it."""
+    t-test (None where no t-test is involved), the sessions and windows behind it, and the
+    inequalities it measured (:class:`Quantity`)."""
 
     verdict: str
     measured: str
     basis: str
     welch: str | None = None
+    quantities: tuple[Quantity, ...] = ()
 
 
 @dataclass(frozen=True)
@@ -202,7 +224,10 @@ def check_cases_lower(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
         )
     measured = "; ".join(parts) if parts else a.get("all_ok", "as claimed everywhere")
     cases = sorted({c for pair in a["pairs"] for c in pair})
-    return Outcome(verdict, measured, _sessions(table, setup, cases, unit_rows), welch)
+    quantities = tuple(
+        Quantity(c.where, c.low, c.high, c.mean_low, c.mean_high) for c in comparisons
+    )
+    return Outcome(verdict, measured, _sessions(table, setup, cases, unit_rows), welch, quantities)
 
 
 def check_first_count(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
@@ -210,9 +235,11 @@ def check_first_count(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
     ramp = tables["A_ramp"]
     moved = ramp[ramp["encoder_displacement"].abs() > 0]
     first = float(moved["actuator_force"].iloc[0]) if len(moved) else math.nan
-    verdict = at_least(first, spec.thresholds["min_force_n"])
+    threshold = spec.thresholds["min_force_n"]
+    verdict = at_least(first, threshold)
     measured = f"first count at {first:.2f} N" if len(moved) else "no count in the ramp test"
-    return Outcome(verdict, measured, "1 ramp test")
+    q = Quantity("ramp", "threshold (N)", "force at the first count (N)", threshold, first)
+    return Outcome(verdict, measured, "1 ramp test", quantities=(q,))
 
 
 def check_presliding_counts(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
@@ -225,7 +252,10 @@ def check_presliding_counts(tables: Tables, config: Mapping, spec: Spec) -> Outc
     below = ramp[ramp["actuator_force"] < spec.thresholds["torque_fraction"] * friction_nm]
     counts = float(below["encoder_displacement"].abs().max() / count_rad) if len(below) else 0.0
     verdict = at_least(counts, spec.thresholds["min_counts"])
-    return Outcome(verdict, f"{counts:.0f} counts at half of F_c", "1 ramp test (joint 0)")
+    q = Quantity("ramp", "threshold (counts)", "counts", spec.thresholds["min_counts"], counts)
+    return Outcome(
+        verdict, f"{counts:.0f} counts at half of F_c", "1 ramp test (joint 0)", quantities=(q,)
+    )
 
 
 def _identified(tables: Tables, setup: str) -> pd.DataFrame:
@@ -254,14 +284,17 @@ def check_asymmetric(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
     measured = (
         f"F_p {row['F_p_identified']:.2f} N, F_n {row['F_n_identified']:.2f} N ({100 * asym:.0f} %)"
     )
-    return Outcome(verdict, measured, _pairs_basis(tables, "A"))
+    q = Quantity("A", "threshold", "asymmetry", spec.thresholds["min_asymmetry"], asym)
+    return Outcome(verdict, measured, _pairs_basis(tables, "A"), quantities=(q,))
 
 
 def check_symmetric(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
     """Setup B: identified F_p and F_n within ``max_asymmetry`` of their mean on every joint."""
     sym = float(_asymmetry(_identified(tables, "B")).max())
     verdict = below(sym, spec.thresholds["max_asymmetry"])
-    return Outcome(verdict, f"largest asymmetry {100 * sym:.2f} %", _pairs_basis(tables, "B"))
+    q = Quantity("B", "largest asymmetry", "threshold", sym, spec.thresholds["max_asymmetry"])
+    measured = f"largest asymmetry {100 * sym:.2f} %"
+    return Outcome(verdict, measured, _pairs_basis(tables, "B"), quantities=(q,))
 
 
 def check_straight(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
@@ -279,7 +312,8 @@ def check_straight(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
     worst = float(max(dev))
     verdict = below(worst, spec.thresholds["max_deviation"])
     measured = f"largest deviation {100 * worst:.1f} % of the range"
-    return Outcome(verdict, measured, _pairs_basis(tables, "A"))
+    q = Quantity("A", "largest deviation", "threshold", worst, spec.thresholds["max_deviation"])
+    return Outcome(verdict, measured, _pairs_basis(tables, "A"), quantities=(q,))
 
 
 def check_time_step(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
@@ -287,7 +321,8 @@ def check_time_step(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
     worst = time_step_sensitivity()
     verdict = below(worst, spec.thresholds["max_difference"])
     measured = f"largest difference {100 * worst:.1f} % of F_p + F_n"
-    return Outcome(verdict, measured, "one synthetic p(t) of 6 s, no session")
+    q = Quantity("T", "largest difference", "threshold", worst, spec.thresholds["max_difference"])
+    return Outcome(verdict, measured, "one synthetic p(t) of 6 s, no session", quantities=(q,))
 
 
 def check_reversal(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
@@ -303,7 +338,11 @@ def check_reversal(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
     measured = ", ".join(f"{d}: {100 * v:.0f} %" for d, v in share.items())
     n = rev.groupby("direction").size()
     per = f"{n.min()}" if n.min() == n.max() else f"{n.min()}–{n.max()}"
-    return Outcome(verdict, measured, f"1 session (C); {per} windows a direction")
+    threshold = spec.thresholds["min_share"]
+    qs = tuple(
+        Quantity(d, "threshold", "share opposing", threshold, float(v)) for d, v in share.items()
+    )
+    return Outcome(verdict, measured, f"1 session (C); {per} windows a direction", quantities=qs)
 
 
 def _rest_share(tables: Tables, setup: str, case: str, column: str) -> float:
@@ -322,7 +361,8 @@ def check_comes_to_rest(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
     verdict = at_least(ee, spec.thresholds["min_share"])
     measured = f"algFC2 {100 * ee:.0f} % of holds (encoder: {100 * enc:.0f} %)"
     m = tables[f"{setup}_sec6_metrics"].assign(direction="both")
-    return Outcome(verdict, measured, _sessions(m, setup, ["algFC2"], "movements"))
+    q = Quantity("holds", "threshold", "algFC2 share at rest", spec.thresholds["min_share"], ee)
+    return Outcome(verdict, measured, _sessions(m, setup, ["algFC2"], "movements"), quantities=(q,))
 
 
 def check_keeps_fluctuating(tables: Tables, config: Mapping, spec: Spec) -> Outcome:
@@ -343,9 +383,12 @@ def check_keeps_fluctuating(tables: Tables, config: Mapping, spec: Spec) -> Outc
         f"α_N at rest {100 * rest_n:.0f} %; travel α_N {1e3 * c.mean_high:.2f} vs algFC2 "
         f"{1e3 * c.mean_low:.2f} mm (p {_fmt_p(c.p['student'])})"
     )
-    return Outcome(
-        verdict, measured, _sessions(m, setup, ["alpha_N", "algFC2"], "movements"), welch
+    quantities = (
+        Quantity("holds", "α_N share at rest", "threshold", rest_n, spec.thresholds["max_share"]),
+        Quantity("travel", c.low, c.high, c.mean_low, c.mean_high),
     )
+    basis = _sessions(m, setup, ["alpha_N", "algFC2"], "movements")
+    return Outcome(verdict, measured, basis, welch, quantities)
 
 
 # -- the claims -----------------------------------------------------------------------------------
@@ -520,8 +563,11 @@ CLAIMS: tuple[Spec, ...] = (
 )
 
 
-def evaluate(tables: Tables, config: Mapping, specs: Sequence[Spec] = CLAIMS) -> list[Claim]:
-    """Check every claim of ``specs`` from the workflow's tables.
+def measure(
+    tables: Tables, config: Mapping, specs: Sequence[Spec] = CLAIMS
+) -> list[tuple[Claim, tuple[Quantity, ...]]]:
+    """Check every claim of ``specs`` from the workflow's tables: each claim's row with the
+    inequalities it measured (none where its data are missing).
 
     ``tables`` holds, by name: ``A_peaks``, ``B_peaks`` (pooled Sec. 5 peak tables),
     ``A_sec6_metrics``, ``B_sec6_metrics``, ``identified`` (identified_vs_true), ``A_ramp``,
@@ -529,7 +575,7 @@ def evaluate(tables: Tables, config: Mapping, specs: Sequence[Spec] = CLAIMS) ->
     (:func:`reversal_table`). A claim whose data are missing comes out ``not evaluated`` with
     the reason in its ``why``.
     """
-    claims = []
+    out_rows = []
     for spec in specs:
         try:
             out = spec.check(tables, config, spec)
@@ -545,20 +591,32 @@ def evaluate(tables: Tables, config: Mapping, specs: Sequence[Spec] = CLAIMS) ->
             welch = "same"
         else:
             welch = f"**{out.welch}**"
-        claims.append(
-            Claim(
-                spec.id,
-                spec.section,
-                spec.claim,
-                spec.rule,
-                out.measured,
-                out.verdict,
-                welch,
-                out.basis,
-                why,
-            )
+        claim = Claim(
+            spec.id,
+            spec.section,
+            spec.claim,
+            spec.rule,
+            out.measured,
+            out.verdict,
+            welch,
+            out.basis,
+            why,
         )
-    return claims
+        out_rows.append((claim, out.quantities))
+    return out_rows
+
+
+def evaluate(tables: Tables, config: Mapping, specs: Sequence[Spec] = CLAIMS) -> list[Claim]:
+    """The claims table's rows (:func:`measure` without the quantities)."""
+    return [claim for claim, _ in measure(tables, config, specs)]
+
+
+def quantities_frame(measured: Sequence[tuple[Claim, Sequence[Quantity]]]) -> pd.DataFrame:
+    """The inequalities of :func:`measure`, one row each: id, where, low, high, low_value,
+    high_value (what the panel tests across members)."""
+    columns = ["id", "where", "low", "high", "low_value", "high_value"]
+    rows = [{"id": c.id, **q.__dict__} for c, qs in measured for q in qs]
+    return pd.DataFrame(rows, columns=columns)
 
 
 def time_step_sensitivity() -> float:
@@ -615,7 +673,7 @@ def reversal_table(logs: Mapping[str, str], window_s: float) -> pd.DataFrame:
     return pd.concat(parts, ignore_index=True)
 
 
-_RULE_TEXT = (
+RULE_TEXT = (
     "Verdicts: **holds**: every comparison goes the claimed way and, where it is a difference "
     "between cases, significantly (Student's t-test p < 0.05; p < 0.001 where the paper marks "
     "***); **does not hold**: a comparison goes the other way significantly, or a measured "
@@ -635,7 +693,7 @@ def to_markdown(claims: Sequence[Claim]) -> str:
         "",
         "Generated by `uv run snakemake --cores all claims` (analysis/claims.py); do not edit.",
         "",
-        _RULE_TEXT,
+        RULE_TEXT,
         "",
         "| id | section | claim | rule | measured | verdict | with Welch's t | basis "
         "| why (as far as the simulation shows) |",
@@ -649,11 +707,17 @@ def to_markdown(claims: Sequence[Claim]) -> str:
 
 
 def make_claims(
-    inputs: Mapping[str, str], config: Mapping, window_s: float, csv_out: str, md_out: str
+    inputs: Mapping[str, str],
+    config: Mapping,
+    window_s: float,
+    csv_out: str,
+    md_out: str,
+    quantities_out: str | None = None,
 ) -> None:
     """Read the workflow's tables (and the C runs' logs), check every claim, write CSV and
-    Markdown. ``inputs`` maps the names of :func:`evaluate`'s tables to CSV paths, plus
-    ``A_pairs``, ``B_pairs`` and ``log_A``, ``log_B`` (the C sessions' MCAP logs)."""
+    Markdown (and the measured inequalities, :func:`quantities_frame`, to ``quantities_out``).
+    ``inputs`` maps the names of :func:`evaluate`'s tables to CSV paths, plus ``A_pairs``,
+    ``B_pairs`` and ``log_A``, ``log_B`` (the C sessions' MCAP logs)."""
     names = ("A_peaks", "B_peaks", "A_sec6_metrics", "B_sec6_metrics", "identified")
     tables = {k: pd.read_csv(inputs[k]) for k in (*names, "A_ramp", "B_ramp")}
     pairs = [pd.read_csv(inputs[f"{s}_pairs"]).assign(setup=s) for s in ("A", "B")]
@@ -666,7 +730,10 @@ def make_claims(
     )
     from sims.files import write_csv, write_text
 
-    claims = evaluate(tables, config)
+    measured = measure(tables, config)
+    claims = [c for c, _ in measured]
     rows = pd.DataFrame([c.__dict__ for c in claims])
     write_csv(rows, csv_out, index=False)
     write_text(md_out, to_markdown(claims))
+    if quantities_out:
+        write_csv(quantities_frame(measured), quantities_out, index=False)

@@ -17,23 +17,31 @@ from __future__ import annotations
 import json
 import math
 import os
+import sys
 from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd
 
 from sims.compensator import FrictionLaw, PiecewiseLinear
+from sims.errors import UserError
 from sims.files import write_csv, write_text
 
 __all__ = [
+    "IdentificationError",
     "fit_friction_law",
     "identify",
     "identify_setup",
     "law_to_json",
     "laws_from_json",
     "ramp_test",
+    "tracking_ratio",
     "write_identified",
 ]
+
+
+class IdentificationError(UserError):
+    """A joint whose identification loop does not track its command (the message says which)."""
 
 
 def _device(setup: str, config: Mapping):
@@ -106,16 +114,59 @@ def _velocity_peak_pairs(times, pos, cmd, frequency, n_cycles, half, T, joint) -
     return pairs
 
 
+def _amplitude(settings: Mapping, joint: int) -> float:
+    a = settings["amplitude"]
+    return a[joint] if isinstance(a, list) else a
+
+
+def tracking_ratio(pairs: pd.DataFrame, amplitude: float) -> float:
+    """The largest |peak velocity| of the pairs over the commanded peak velocity A·2πf."""
+    commanded = amplitude * 2 * math.pi * pairs["frequency_hz"]
+    return float((pairs["velocity"].abs() / commanded).max())
+
+
 def identify(setup: str, config: Mapping, joint: int = 0) -> pd.DataFrame:
     """Run the sinusoidal position-control cycles on one joint; return the (velocity, force) pairs.
 
     On Setup B the other joints are held by their own position controllers at the start pose.
+    As an engineer at the device would: if the position loop did not track its command (a peak
+    velocity above ``identification.max_tracking_ratio`` times the commanded one: the loop
+    oscillates at a transmission mode, whose own damping the delayed velocity feedback exceeds),
+    the velocity gain is halved and the joint identified again, up to
+    ``identification.velocity_gain_halvings`` times; each retry is reported on stderr (the job's
+    log). A loop that still does not track raises :class:`IdentificationError`.
     """
     c = config["identification"]
     s = c[f"setup_{setup.lower()}"]
+    amplitude = _amplitude(s, joint)
+    kd = s["velocity_gain"]
+    for halving in range(c["velocity_gain_halvings"] + 1):
+        pairs = _identify_once(setup, config, joint, kd)
+        ratio = tracking_ratio(pairs, amplitude)
+        if ratio <= c["max_tracking_ratio"]:
+            return pairs
+        if halving < c["velocity_gain_halvings"]:
+            print(
+                f"identification of Setup {setup} joint {joint}: peak velocity {ratio:.1f} × the "
+                f"command with velocity gain {kd:g}; halving it",
+                file=sys.stderr,
+            )
+            kd /= 2
+    raise IdentificationError(
+        f"Setup {setup} joint {joint} could not be identified: its position loop does not track "
+        f"the command (peak velocity {ratio:.1f} × the command, limit "
+        f"{c['max_tracking_ratio']:g}) even with the velocity gain at {kd:g}; lower "
+        f"identification.setup_{setup.lower()}.position_gain or velocity_gain"
+    )
+
+
+def _identify_once(setup: str, config: Mapping, joint: int, kd: float) -> pd.DataFrame:
+    """The cycles of :func:`identify` with velocity gain ``kd``."""
+    c = config["identification"]
+    s = c[f"setup_{setup.lower()}"]
     T = config["control_period_s"]
-    amplitude = s["amplitude"][joint] if isinstance(s["amplitude"], list) else s["amplitude"]
-    kp, kd = s["position_gain"], s["velocity_gain"]
+    amplitude = _amplitude(s, joint)
+    kp = s["position_gain"]
     half = max(1, round(c["peak_window_s"] / T / 2))
     device, controller = _device(setup, config)
     plant = device.plant

@@ -1,5 +1,10 @@
 """Shared test helpers."""
 
+import os
+import shutil
+import sys
+from pathlib import Path
+
 from mcap.reader import make_reader
 
 
@@ -25,3 +30,26 @@ def ramp_link_until_it_moves(plant, i: int, limit_nm: float, rate_nm_per_s: floa
         if abs(plant.link_angles_rad()[i] - q0) > 1e-6:
             return plant.spring_torque_nm()[i]
     raise AssertionError("no breakaway")
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+#: The smoke workflow on two cores (tests/test_workflow.py, tests/test_slurm.py).
+SMOKE = [
+    sys.executable,
+    "-m",
+    "snakemake",
+    "--cores",
+    "2",
+    "--configfile",
+    "workflow/config/smoke.yaml",
+]
+
+
+def copy_project(work: Path) -> dict:
+    """The workflow and the packages in ``work``, and an environment that imports the copies (so
+    that a test may edit their code without touching the checkout)."""
+    shutil.copy(ROOT / "Snakefile", work)
+    for folder in ("workflow", "sims", "analysis"):
+        shutil.copytree(ROOT / folder, work / folder, ignore=shutil.ignore_patterns("__pycache__"))
+    return {**os.environ, "PYTHONPATH": str(work)}

@@ -187,6 +187,22 @@ WORKFLOW_CASES = [
     ("figure-beyond-session", ["figures={fig06_first_window: 100}"], "figures.fig06_first_window"),
     ("period-nan", ["control_period_s=.nan"], "control_period_s"),
     ("results-dir", ["results_dir=/"], "results_dir"),
+    ("panel-empty", ["panel={members: 0}"], "panel.members"),
+    (
+        "panel-range-empty",
+        ["panel={parameters: {stiction_ratio: {low: 2, high: 1}}}"],
+        "panel.parameters.stiction_ratio",
+    ),
+    (
+        "panel-member-outside-the-regime",
+        ["panel={parameters: {a_belt_stiffness_n_per_m: {low: 1e6, high: 1e9, scale: log}}}"],
+        "setup_a.plant.belt_stiffness_n_per_m",
+    ),
+    (
+        "halvings-negative",
+        ["identification={velocity_gain_halvings: -1}"],
+        "identification.velocity_gain_halvings",
+    ),
 ]
 
 

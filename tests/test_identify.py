@@ -7,7 +7,14 @@ import pytest
 from sims.compensator import FrictionLaw, PiecewiseLinear
 from sims.config import load
 from sims.experiment import run
-from sims.identify import fit_friction_law, identify, law_to_json, ramp_test
+from sims.identify import (
+    IdentificationError,
+    fit_friction_law,
+    identify,
+    law_to_json,
+    ramp_test,
+    tracking_ratio,
+)
 from sims.params import setup_a_params, setup_b_params
 
 
@@ -117,3 +124,37 @@ def test_runs_use_the_identified_file(tmp_path):
     log = run("A", "C", 0, load(None, ["experiment.n_cycles=1"]), friction_file=path)
     f_m = log.topics["/compensator"]["f_m"]
     assert f_m.max() == pytest.approx(20.0) and f_m.min() == pytest.approx(-10.0)
+
+
+def test_tracking_ratio_known_value():
+    """A pair at 0.5 rad/s for a 0.05 rad, 1 Hz command (peak 0.314 rad/s): 1.59."""
+    pairs = pd.DataFrame({"frequency_hz": [1.0, 2.0], "velocity": [0.5, -0.2]})
+    assert tracking_ratio(pairs, 0.05) == pytest.approx(0.5 / (0.05 * 2 * np.pi))
+
+
+def _oscillating_b():
+    """Setup B with joint 0's drive damped by 1 % (panel member 1 of issue 16's first design):
+    the identification's velocity gain 5 N m s/rad makes its loop oscillate at the drive mode."""
+    config = load()
+    config["setup_b"]["plant"]["joint_damping_ratio"] = 0.0125
+    config["setup_b"]["plant"]["joint_stiffness_nm_per_rad"] = [5.2e4, 5.2e4, 5.2e4]
+    config["setup_b"]["plant"]["rotor_inertia_kg_m2"] = 5.2e-6
+    return config
+
+
+def test_a_loop_that_does_not_track_is_identified_again_with_half_the_velocity_gain(capsys):
+    config = _oscillating_b()
+    pairs = identify("B", config, 0)
+    amplitude = config["identification"]["setup_b"]["amplitude"][0]
+    assert tracking_ratio(pairs, amplitude) <= config["identification"]["max_tracking_ratio"]
+    assert "halving it" in capsys.readouterr().err
+    law = fit_friction_law(pairs)
+    assert law.positive == pytest.approx(6.85, rel=0.10)
+    assert law.negative == pytest.approx(6.85, rel=0.10)
+
+
+def test_a_loop_that_never_tracks_is_an_error_naming_the_joint():
+    config = _oscillating_b()
+    config["identification"]["velocity_gain_halvings"] = 0
+    with pytest.raises(IdentificationError, match="Setup B joint 0 could not be identified"):
+        identify("B", config, 0)

@@ -2,7 +2,6 @@
 
 import os
 import re
-import shutil
 import subprocess
 import sys
 import time
@@ -10,34 +9,15 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from conftest import SMOKE, copy_project
 
 ROOT = Path(__file__).resolve().parents[1]
-
-
-SMOKE = [
-    sys.executable,
-    "-m",
-    "snakemake",
-    "--cores",
-    "2",
-    "--configfile",
-    "workflow/config/smoke.yaml",
-]
-
-
-def _copy_project(work: Path) -> dict:
-    """The workflow and the packages in ``work``, and an environment that imports the copies (so
-    that a test may edit their code without touching the checkout)."""
-    shutil.copy(ROOT / "Snakefile", work)
-    for folder in ("workflow", "sims", "analysis"):
-        shutil.copytree(ROOT / folder, work / folder, ignore=shutil.ignore_patterns("__pycache__"))
-    return {**os.environ, "PYTHONPATH": str(work)}
 
 
 @pytest.fixture(scope="module")
 def smoke_work(tmp_path_factory):
     work = tmp_path_factory.mktemp("workflow")
-    env = _copy_project(work)
+    env = copy_project(work)
     done = subprocess.run([*SMOKE, "-q"], cwd=work, env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-3000:]
     report = subprocess.run(
@@ -81,6 +61,26 @@ def test_every_target_exists(smoke):
             assert (smoke / "runs" / setup / "sec6" / case / "seed0.mcap").exists()
 
 
+def test_the_panel_ran_with_its_logs_removed(smoke):
+    """The smoke panel (member 0 and one drawn member): its tables, figures and claims columns,
+    and the drawn member's session logs removed once its claims were written."""
+    members = pd.read_csv(smoke / "tables" / "panel_members.csv")
+    assert list(members["member"]) == [0, 1] and list(members["seed"]) == [0, 1]
+    assert set(members["status"]) <= {"complete", "lost"}
+    verdicts = pd.read_csv(smoke / "tables" / "panel_verdicts.csv")
+    assert len(verdicts) == 2 * 20
+    claims = pd.read_csv(smoke / "claims.csv", keep_default_na=False)
+    assert {"panel_share", "panel_ci", "panel_verdict", "panel_p", "decided_by"} <= set(claims)
+    paper = pd.read_csv(smoke / "tables" / "claims_paper.csv", keep_default_na=False)
+    assert claims[paper.columns].equals(paper)  # the paper-style columns are member 0's
+    for name in ("panel_verdicts", "panel_correlation"):
+        assert (smoke / "figures" / f"{name}.png").stat().st_size > 10_000
+    member = smoke / "panel" / "m01"
+    assert (member / "outcome.json").exists() and (member / "config.yaml").exists()
+    assert not (member / "runs").exists()
+    assert (smoke / "runs").exists()  # member 0's (the paper-style run's) are kept
+
+
 def test_tables_have_the_expected_rows(smoke):
     summary = pd.read_csv(smoke / "tables" / "A_summary.csv")
     assert len(summary) == 5 * 2  # five cases, two directions
@@ -110,6 +110,31 @@ def test_dry_run_of_the_default_config_is_consistent():
         text=True,
     )
     assert done.returncode == 0, done.stderr[-2000:]
+
+
+def _job_counts(*args):
+    done = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", *args, "--quiet", "rules"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr[-2000:]
+    return dict(re.findall(r"^(\w+)\s+(\d+)$", done.stdout, flags=re.M))
+
+
+def test_dry_run_of_the_panel_is_consistent():
+    """The default target runs the panel (M − 1 drawn members, member 0 from the paper-style
+    run); the paper target runs none of it."""
+    from sims.config import load
+
+    n = load()["panel"]["members"]
+    counts = _job_counts("--forceall")
+    assert counts["panel_config"] == counts["panel_member"] == str(n - 1)
+    assert counts["panel_reference"] == counts["panel_table"] == counts["claims"] == "1"
+    paper = _job_counts("paper", "--forceall")
+    assert not any(rule.startswith("panel") for rule in paper) and "claims" not in paper
+    assert paper["paper_claims"] == "1"
 
 
 def test_dry_run_of_the_realism_target_is_consistent():
@@ -181,3 +206,17 @@ def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     assert "rule simulate:" not in jobs and "rule identify:" not in jobs
     _edit(work / "sims" / "hand.py")
     assert "rule simulate:" in _dry_run_jobs(work, env)
+
+
+def test_readme_shows_the_committed_panel():
+    """The README's panel tables are results/claims.csv's and results/tables/panel_members.csv's
+    (analysis.panel.summary_markdown, members_markdown)."""
+    from analysis.panel import members_markdown, summary_markdown
+
+    readme = (ROOT / "README.md").read_text()
+    claims = pd.read_csv(ROOT / "results" / "claims.csv", dtype=str, keep_default_na=False)
+    block = readme.split("<!-- panel:start -->")[1].split("<!-- panel:end -->")[0].strip()
+    assert block == summary_markdown(claims).strip()
+    members = pd.read_csv(ROOT / "results" / "tables" / "panel_members.csv", keep_default_na=False)
+    block = readme.split("<!-- members:start -->")[1].split("<!-- members:end -->")[0].strip()
+    assert block == members_markdown(members).strip()

@@ -26,6 +26,8 @@ identification:
   frequencies_hz: [0.5, 1.0, 2.0, 4.0]   # chosen: four speeds an octave apart, as the several frequencies of ref. [10]
   cycles: 4                              # chosen: the first cycle is a transient and dropped; three pairs a direction remain
   peak_window_s: 0.02                    # chosen: the encoder's velocity over 20 ms (4 counts at 1 cm/s on Setup A)
+  max_tracking_ratio: 3.0                # chosen: the loop tracks when its peak velocity is within 3 × the command's; the reference devices' peak at ≤ 1.8 × (stick-slip at 0.5 Hz), a loop oscillating at a drive mode at 7–58 × (panel member 1, issue 16)
+  velocity_gain_halvings: 3              # chosen: as an engineer would, halve the velocity gain of a joint whose loop does not track, up to 3 times (to 1/8)
   ramp:
     rate_a_n_per_s: 10.0                 # chosen: slow against the belt mode; breakaway within about 4 s
     rate_b_nm_per_s: 2.0                 # chosen: likewise for joint 0 of Setup B
@@ -129,3 +131,32 @@ hand:
   damping_n_s_per_m: 50.0                # Tsuji 1995: endpoint damping 5–50 N s/m; the top of the range, as the stiffness (README)
   correction_gain_n_per_m_s: 1000.0      # chosen: B_h K_h / (m K_v) ≥ 5 for either device's inertia m (sims/hand.py)
   correction_leak_s: 0.1                 # chosen: past the plan, the extra push is released within a reaction time
+
+panel:                                   # issue 16: the claims over simulated experimenters and devices (sims.panel, analysis.panel; README "Panel")
+  members: 12                            # issue 16: M = 12 members; member 0 is the configuration above (the paper-style run)
+  seed: 0                                # chosen: the panel's own seed (its optimised Latin hypercube, sims.panel); member k's sessions use seed k
+  keep_logs: false                       # issue 16: members' session logs removed once their claims are written (member 0's are the run above)
+  parameters:                            # each drawn uniformly on [low, high] (scale log: uniformly in its logarithm); sources:
+    hand_stiffness_n_per_m: {low: 400.0, high: 1000.0, scale: log}    # Mussa-Ivaldi 1985, Tsuji 1995: 100–1000 N/m; a firm grasp of the grip, the upper part of the range, so that with the lowest damping and the highest correction gain below the hand keeps B_h K_h / (m K_v) ≥ 2 on Setup A (m ≈ 5 kg with the hand; sims/hand.py)
+    hand_damping_n_s_per_m: {low: 25.0, high: 50.0, scale: log}       # Tsuji 1995: 5–50 N s/m; the upper part, for the same reasons
+    movement_duration_s: {low: 0.5, high: 0.8}                         # chosen: brisk point-to-point strokes well inside the 1.5 s beat (square-wave-like, Sec. 5.1)
+    movement_duration_cv: {low: 0.05, high: 0.15}                      # chosen: ±half the reference's 10 % stroke-to-stroke variation
+    asynchrony_mean_s: {low: -0.06, high: 0.0}                         # Repp 2005: people tapping to a metronome lead the beat by tens of ms (negative mean asynchrony)
+    asynchrony_sd_fraction: {low: 0.02, high: 0.05}                    # Repp 2005: asynchrony SD a few % of the inter-onset interval
+    correction_gain_n_per_m_s: {low: 500.0, high: 1000.0, scale: log}  # chosen: the reference's visual correction down to half of it (the reference's is the top: with this panel's softest hands a higher one leaves less than a margin of 2)
+    hold_stiffness_n_per_m: {low: 100.0, high: 300.0, scale: log}      # Mussa-Ivaldi 1985, Tsuji 1995: a relaxed arm, the bottom of the 100–1000 N/m range
+    hold_damping_n_s_per_m: {low: 5.0, high: 15.0, scale: log}         # Tsuji 1995: the bottom of the 5–50 N s/m range
+    a_belt_stiffness_n_per_m: {low: 1.2e+6, high: 2.4e+6, scale: log} # Fig. 3(a)'s "no count below 6 N" admits 1.2e6–2.4e6 N/m (config above)
+    a_belt_damping_ratio: {low: 0.01, high: 0.05}                      # chosen: rubber timing belts damp their mode by a few %
+    a_friction_positive_n: {low: 30.0, high: 40.0}                     # chosen: ±5 N about the reference's 35 N (tens of N for a 200 W ball-screw stage; F_p > F_n as Fig. 4(a))
+    a_friction_negative_n: {low: 20.0, high: 30.0}                     # chosen: ±5 N about the reference's 25 N, so the asymmetry F_p − F_n ranges over 0–20 N
+    a_rotor_inertia_kg_m2: {low: 1.4e-5, high: 2.6e-5}                 # issue #3: 200 W AC servo rotors are 0.14–0.26e-4 kg m²
+    b_friction_factor: {low: 0.8, high: 1.2}                           # chosen: another unit of the arm; harmonic-drive friction varies by tens of % with unit, lubrication and temperature (no measurement in the sources at hand); Coulomb and viscous levels of Sec. 5.2 scaled together
+    b_rotor_inertia_kg_m2: {low: 3.0e-6, high: 7.0e-6}                 # catalogue range of 80 W AC servo rotors (config above)
+    b_joint_stiffness_factor: {low: 0.57, high: 1.29}                  # harmonic drives of this size are 4–9e4 N m/rad: 0.57–1.29 × the reference's 7e4
+    b_joint_damping_ratio: {low: 0.01, high: 0.05}                     # chosen: harmonic drives damp their joint mode by a few %
+    stiction_ratio: {low: 1.2, high: 2.0}                              # chosen: about the 1.5 of Canudas de Wit et al. 1995 and Olsson et al. 1998's example; S/F of a few tenths above 1 to 2
+    stribeck_velocity_factor: {low: 0.5, high: 2.0, scale: log}        # chosen: half to twice the sources' v_s (1 mm/s on A)
+    actuation_delay_ticks: {low: 1, high: 2}                           # issue 15: one tick on every real servo axis; two where the amplifier's bus adds one
+    sensor_noise_sd_n: {low: 0.05, high: 0.2, scale: log}              # chosen: half to twice the reference's resolution class
+    gravity_model_mass_error: {low: -0.05, high: 0.05}                 # chosen: a CAD or catalogue mass model of a cast arm is good to about 5 %, either way

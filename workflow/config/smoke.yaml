@@ -9,3 +9,5 @@ figures:
   fig06_first_window: 2
   fig08_first_window: 4
   sec6_movement: 1
+panel:
+  members: 2          # member 0 and one drawn member: the panel's whole path, at a smoke run's cost

@@ -23,8 +23,17 @@ def _code(package):
 
 #: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
 #: analysis stages are downstream of the simulations, so a sims edit reruns them too).
-SIMS_CODE = _code(sims)
+#: (sims/panel.py draws the panel's members and runs them: a member's values reach its run through
+#: its config, so editing the module does not rerun the sessions.)
+SIMS_CODE = [p for p in _code(sims) if not p.endswith("sims/panel.py")]
 ANALYSIS_CODE = _code(analysis)
+#: What a nested whole run (a panel member, a realism variant) executes: the package code but the
+#: panel's own analysis and the figures, which its paper_claims target does not run (editing them
+#: must not rerun every member).
+NESTED_CODE = [
+    *SIMS_CODE,
+    *(p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith("analysis/panel.py")),
+]
 
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
 #: that changing them does not rerun the sessions.

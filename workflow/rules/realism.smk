@@ -20,12 +20,13 @@ rule realism_config:
 
 
 rule realism_claims:
-    """The claims of one variant: a nested `snakemake claims` on its config (its logs removed)."""
+    """The claims of one variant: a nested `snakemake paper_claims` on its config (its logs
+    removed)."""
     input:
         config=R("realism/{variant}/config.yaml"),
-        code=[*SIMS_CODE, *ANALYSIS_CODE],
+        code=NESTED_CODE,
     output:
-        R("realism/{variant}/claims.csv"),
+        R("realism/{variant}/tables/claims_paper.csv"),
     log:
         R("realism/{variant}/claims.log"),
     params:
@@ -34,14 +35,14 @@ rule realism_claims:
     wildcard_constraints:
         variant="|".join(VARIANTS),
     shell:
-        "python -m snakemake claims --cores {threads} --nolock --quiet rules"
+        "python -m snakemake paper_claims --cores {threads} --nolock --quiet rules"
         " --configfile {input.config} > {log} 2>&1 && rm -rf {params.runs}"
 
 
 rule realism_table:
     """Claims × variants: results/tables/realism.csv (analysis.realism)."""
     input:
-        claims=expand(R("realism/{variant}/claims.csv"), variant=VARIANTS),
+        claims=expand(R("realism/{variant}/tables/claims_paper.csv"), variant=VARIANTS),
         code=ANALYSIS_CODE,
     output:
         R("tables/realism.csv"),

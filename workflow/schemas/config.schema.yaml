@@ -144,6 +144,17 @@ properties:
         description: (s) Window of the encoder velocity and force average at each velocity peak.
         $ref: "#/$defs/positive"
         default: 0.02
+      max_tracking_ratio:
+        description: The identification's position loop tracks its command when every peak velocity is at most this many times the commanded A·2πf (sims.identify); above it the joint's velocity gain is halved and the joint identified again. At least 1.
+        type: number
+        minimum: 1
+        default: 3.0
+      velocity_gain_halvings:
+        description: How often a joint's velocity gain may be halved before its identification is given up (an error naming the joint). 0 to 10.
+        type: integer
+        minimum: 0
+        maximum: 10
+        default: 3
       ramp:
         description: The ramp test of Fig. 3.
         type: object
@@ -548,6 +559,69 @@ properties:
             minimum: -0.5
             maximum: 0.5
             default: 0.05
+
+  panel:
+    description: >
+      The panel of simulated experimenters and devices (sims.panel, analysis.panel; README
+      "Panel"): member 0 is the configuration itself, members 1 … M − 1 draw the parameters below
+      from an optimised Latin hypercube (sims.panel); each member runs every case with session seed = its number.
+    type: object
+    additionalProperties: false
+    required: [members, seed, keep_logs, parameters]
+    properties:
+      members:
+        description: M, the number of members, member 0 included; 1 for the reference alone. At most 1000 (chosen, the scale of a cluster's study).
+        type: integer
+        minimum: 1
+        maximum: 1000
+        default: 12
+      seed:
+        description: Seed of the panel's design (scipy.stats.qmc.LatinHypercube).
+        type: integer
+        minimum: 0
+        default: 0
+      keep_logs:
+        description: Keep the members' session logs (about 0.4 GB a member) instead of removing them once their claims are written.
+        type: boolean
+        default: false
+      parameters:
+        description: >
+          The drawn parameters (names in sims.panel.PARAMETERS, unit in each name; ratios and
+          factors dimensionless), each uniform on [low, high], or log-uniform with scale log.
+        type: object
+        propertyNames:
+          enum:
+            - hand_stiffness_n_per_m
+            - hand_damping_n_s_per_m
+            - movement_duration_s
+            - movement_duration_cv
+            - asynchrony_mean_s
+            - asynchrony_sd_fraction
+            - correction_gain_n_per_m_s
+            - hold_stiffness_n_per_m
+            - hold_damping_n_s_per_m
+            - a_belt_stiffness_n_per_m
+            - a_belt_damping_ratio
+            - a_friction_positive_n
+            - a_friction_negative_n
+            - a_rotor_inertia_kg_m2
+            - b_friction_factor
+            - b_rotor_inertia_kg_m2
+            - b_joint_stiffness_factor
+            - b_joint_damping_ratio
+            - stiction_ratio
+            - stribeck_velocity_factor
+            - actuation_delay_ticks
+            - sensor_noise_sd_n
+            - gravity_model_mass_error
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [low, high]
+          properties:
+            low: {type: number}
+            high: {type: number}
+            scale: {enum: [linear, log], default: linear}
 
   force_sensor:
     description: The force sensor between hand and grip on both setups (sims.sensor), as the analysis reads it.

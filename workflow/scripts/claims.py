@@ -1,4 +1,4 @@
-"""Snakemake script of rule claims."""
+"""Snakemake script of rule paper_claims."""
 
 from analysis.claims import make_claims
 from sims.files import start_job
@@ -8,4 +8,4 @@ start_job(snakemake.log[0])
 with damaged_logs_removed():
     inputs = dict(snakemake.input.items())
     p, out = snakemake.params, snakemake.output
-    make_claims(inputs, p.config, p.window_s, out.csv, out.md)
+    make_claims(inputs, p.config, p.window_s, out.csv, out.md, out.quantities)

@@ -1,0 +1,97 @@
+"""The panel's figures (:mod:`analysis.panel`): each claim's verdict per member, and the rank
+correlation of each claim's margin with each drawn parameter."""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+
+from analysis import style
+from analysis.figures.realism import CELLS
+from analysis.panel import LOST, P_CORRELATION
+
+#: A lost member's cell (the device lost: no verdict).
+LOST_CELL = ("#555555", "L")
+
+
+def draw_verdicts(verdicts: pd.DataFrame, claims: pd.DataFrame):
+    """Claims (rows) × members (columns), coloured by the member's paper-style verdict; the
+    panel verdict and share in a column at the right."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Rectangle
+
+    style.use()
+    ids = list(claims["id"])
+    members = sorted(verdicts["member"].unique())
+    fig, ax = plt.subplots(figsize=(3.4 + 0.32 * len(members), 0.8 + 0.28 * len(ids)))
+    for row in verdicts.itertuples(index=False):
+        x, y = members.index(row.member), ids.index(row.id)
+        colour, mark = LOST_CELL if row.verdict == LOST else CELLS.get(row.verdict, ("#fff", "·"))
+        ax.add_patch(Rectangle((x, y), 1, 1, facecolor=colour, edgecolor="white"))
+        ax.text(x + 0.5, y + 0.5, mark, ha="center", va="center", fontsize=8, color="white")
+    x = len(members) + 0.3
+    for row in claims.itertuples(index=False):
+        y = ids.index(row.id)
+        colour, mark = CELLS.get(row.panel_verdict, ("#fff", "·"))
+        ax.add_patch(Rectangle((x, y), 1, 1, facecolor=colour, edgecolor="white"))
+        ax.text(x + 0.5, y + 0.5, mark, ha="center", va="center", fontsize=8, color="white")
+        ax.text(x + 1.2, y + 0.5, f"{row.n_holds}/{row.n_members}", va="center", fontsize=7)
+    ax.set_xlim(0, x + 2.4)
+    ax.set_ylim(len(ids), 0)
+    ticks = [i + 0.5 for i in range(len(members))] + [x + 0.5]
+    ax.set_xticks(ticks, [str(m) for m in members] + ["panel"])
+    ax.set_yticks([i + 0.5 for i in range(len(ids))], ids)
+    ax.set_xlabel("member (0: the reference configuration)")
+    ax.set_title(
+        "Each member's verdict (✓ holds, ✗ does not, ? inconclusive, L lost) and the panel's"
+    )
+    ax.tick_params(length=0)
+    for side in ax.spines.values():
+        side.set_visible(False)
+    fig.tight_layout()
+    return fig
+
+
+def draw_correlation(correlation: pd.DataFrame):
+    """Claims × parameters: Spearman's ρ of the claim's margin with the parameter; a dot marks
+    p < :data:`analysis.panel.P_CORRELATION` (uncorrected), a cross a pair that cannot act."""
+    import matplotlib.pyplot as plt
+
+    style.use()
+    rho = correlation.pivot(index="id", columns="parameter", values="rho")
+    p = correlation.pivot(index="id", columns="parameter", values="p")
+    ids = list(correlation["id"].drop_duplicates())
+    params = list(correlation["parameter"].drop_duplicates())
+    rho, p = rho.loc[ids, params], p.loc[ids, params]
+    fig, ax = plt.subplots(figsize=(2.0 + 0.36 * len(params), 1.8 + 0.28 * len(ids)))
+    image = ax.imshow(rho.to_numpy(float), cmap="RdBu_r", vmin=-1, vmax=1, aspect="auto")
+    ys, xs = np.nonzero(p.to_numpy(float) < P_CORRELATION)
+    ax.plot(xs, ys, "o", color="black", markersize=3, linestyle="none")
+    cannot = correlation.pivot(index="id", columns="parameter", values="can_act")
+    ys, xs = np.nonzero(~cannot.loc[ids, params].to_numpy(bool))
+    ax.plot(xs, ys, "x", color="#777777", markersize=3, linestyle="none", alpha=0.6)
+    ax.set_xticks(range(len(params)), params, rotation=60, ha="right", fontsize=7)
+    ax.set_yticks(range(len(ids)), ids, fontsize=7)
+    ax.set_title(
+        "Spearman's ρ of each claim's margin with each drawn parameter\n"
+        f"(dot: uncorrected p < {P_CORRELATION}; ×: a parameter of the other setup, which cannot "
+        "act: a negative control)"
+    )
+    fig.colorbar(image, ax=ax, label="ρ (grey: no spread)", shrink=0.7)
+    ax.set_facecolor("#dddddd")
+    fig.tight_layout()
+    return fig
+
+
+def verdicts_from_tables(verdicts_csv: str, claims_csv: str, png: str, pdf: str | None) -> None:
+    """Draw the verdict grid from the panel's tables."""
+    verdicts = pd.read_csv(verdicts_csv, keep_default_na=False)
+    claims = pd.read_csv(claims_csv, keep_default_na=False)
+    style.save(draw_verdicts(verdicts, claims), png, pdf)
+
+
+def correlation_from_table(csv: str, png: str, pdf: str | None) -> None:
+    """Draw the correlation map from the panel's correlation table."""
+    table = pd.read_csv(csv)
+    table["can_act"] = table["can_act"].astype(str) == "True"
+    style.save(draw_correlation(table), png, pdf)

@@ -1,0 +1,379 @@
+"""The claims over the panel of simulated experimenters and devices (issue 16, :mod:`sims.panel`).
+
+The unit of replication is the **member** (one experimenter on one device of each kind, one
+session a case): each member's paper-style run gives its verdicts and the inequalities its claims
+measured (:func:`analysis.claims.measure`). Over the members that completed every session:
+
+- **share**: the members for which the paper-style verdict is ``holds``, with its 95 % Wilson
+  interval (:meth:`scipy.stats.binomtest`'s ``proportion_ci``);
+- **panel verdict**: each inequality ``low < high`` of the claim tested across members on the
+  member values, paired (:func:`scipy.stats.ttest_rel`; :func:`scipy.stats.wilcoxon` beside it),
+  and the claim's own rule applied to those paired p-values (:func:`analysis.rules.lower`, with
+  the claim's ``p_hold``: 0.05, or 0.001 where the paper marks ***). So *holds* says that the
+  claim's inequalities go the claimed way significantly across experimenters and devices, not
+  across the windows of one session. Where every member has the same difference (a synthetic
+  test, or a share that is 0 for everyone) there is no spread to test: p is 0 if that difference
+  is not zero, else 1;
+- **which unknown decides it**: the Spearman rank correlation (:func:`scipy.stats.spearmanr`) of
+  the member's *margin* with each drawn parameter; the margin is the smallest of the claim's
+  ``(high − low) / mean(|high|, |low|)`` (positive: the claim's way). A claim is *decided by* the
+  parameters that can act on its setup whose correlation passes p < 0.05 after Bonferroni's
+  correction over those parameters (:func:`decided_by`). The pairs that cannot act (a Setup B
+  parameter and a Setup A claim) are a built-in negative control: their share below an
+  uncorrected p < 0.05 is the false-positive rate of the uncorrected map (:func:`negative_control`).
+  A rank correlation sees monotone dependence only: a claim that depends on a parameter's
+  magnitude either side of zero (the gravity model's mass error) shows no correlation with it.
+
+A member that lost the device (a session left the physical regime, :mod:`sims.regime`) is counted
+and named, and left out of the shares and the tests.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+
+import numpy as np
+import pandas as pd
+from scipy import stats
+
+from analysis.claims import CLAIMS, Spec
+from analysis.rules import HOLDS, NOT_EVALUATED, Comparison, lower
+
+__all__ = [
+    "LOST",
+    "claim_setup",
+    "claims_with_panel",
+    "correlations",
+    "decided_by",
+    "margins",
+    "members_markdown",
+    "members_table",
+    "negative_control",
+    "paired_p",
+    "panel_claims",
+    "panel_markdown",
+    "read_outcomes",
+    "summary_markdown",
+    "wilson_interval",
+]
+
+#: The verdict recorded for every claim of a member that lost the device.
+LOST = "lost"
+#: The significance level of the correlation column (exploratory, uncorrected).
+P_CORRELATION = 0.05
+
+
+def wilson_interval(k: int, n: int, confidence: float = 0.95) -> tuple[float, float]:
+    """The Wilson score interval of a share of ``k`` in ``n`` (NaN, NaN for n = 0)."""
+    if n == 0:
+        return math.nan, math.nan
+    ci = stats.binomtest(k, n).proportion_ci(confidence_level=confidence, method="wilson")
+    return float(ci.low), float(ci.high)
+
+
+def paired_p(low: np.ndarray, high: np.ndarray) -> dict[str, float]:
+    """Two-sided paired p-values of ``high − low`` across members: ``paired_t`` (Student's paired
+    t) and ``wilcoxon`` (signed-rank). With no spread in the differences there is nothing to
+    test: p = 0 if they are not zero, else 1 (module's rules); NaN with fewer than two members."""
+    low, high = np.asarray(low, dtype=float), np.asarray(high, dtype=float)
+    diff = high - low
+    if len(diff) < 2 or not np.isfinite(diff).all():
+        return {"paired_t": math.nan, "wilcoxon": math.nan}
+    if np.ptp(diff) == 0:
+        p = 0.0 if diff[0] != 0 else 1.0
+        return {"paired_t": p, "wilcoxon": p}
+    t = float(stats.ttest_rel(high, low).pvalue)
+    nonzero = diff[diff != 0]
+    w = float(stats.wilcoxon(nonzero).pvalue) if len(nonzero) else 1.0
+    return {"paired_t": t, "wilcoxon": w}
+
+
+def _spec(claim_id: str) -> Spec:
+    return next(s for s in CLAIMS if s.id == claim_id)
+
+
+def _comparisons(q: pd.DataFrame) -> list[Comparison]:
+    """One paired comparison per inequality of one claim (``q``: its quantities, all members)."""
+    out = []
+    for (where, low, high), rows in q.groupby(["where", "low", "high"], sort=False):
+        rows = rows.sort_values("member")
+        lo, hi = rows["low_value"].to_numpy(), rows["high_value"].to_numpy()
+        out.append(
+            Comparison(where, low, high, float(np.mean(lo)), float(np.mean(hi)), paired_p(lo, hi))
+        )
+    return out
+
+
+def margins(quantities: pd.DataFrame) -> pd.DataFrame:
+    """Per member and claim: the smallest relative margin ``(high − low) / mean(|high|, |low|)``
+    of the claim's inequalities (positive: the claimed way), as ``member, id, margin``."""
+    q = quantities.copy()
+    scale = (q["high_value"].abs() + q["low_value"].abs()) / 2
+    q["margin"] = np.where(scale > 0, (q["high_value"] - q["low_value"]) / scale, 0.0)
+    return q.groupby(["member", "id"], sort=False)["margin"].min().reset_index()
+
+
+def _fmt_p(p: float | str) -> str:
+    try:
+        p = float(p)
+    except ValueError:  # an empty cell of a CSV read as text
+        return "n/a"
+    if p != p:
+        return "n/a"
+    if p == 0:
+        return "0 (no spread)"  # every member the same difference (paired_p)
+    return f"{p:.0e}" if p < 1e-3 else f"{p:.3f}"
+
+
+def panel_claims(
+    verdicts: pd.DataFrame, quantities: pd.DataFrame, members: pd.DataFrame
+) -> pd.DataFrame:
+    """The panel's row for every claim (module's rules).
+
+    ``verdicts``: member, id, verdict (``lost`` for a member that lost the device);
+    ``quantities``: member plus :func:`analysis.claims.quantities_frame`'s columns;
+    ``members``: member, status. Columns: id, n_members, n_lost, n_holds, share, ci_low, ci_high,
+    panel_verdict, panel_wilcoxon (the verdict from the signed-rank p instead), deciding
+    (the inequality whose paired p decides: the least significant in the claimed way, or one
+    significantly the other way), p_paired_t, p_wilcoxon.
+    """
+    complete = set(members.loc[members["status"] == "complete", "member"])
+    n_lost = int((members["status"] != "complete").sum())
+    rows = []
+    for claim_id in verdicts["id"].drop_duplicates():
+        spec = _spec(claim_id)
+        v = verdicts[(verdicts["id"] == claim_id) & verdicts["member"].isin(complete)]
+        n, k = len(v), int((v["verdict"] == HOLDS).sum())
+        low, high = wilson_interval(k, n)
+        q = quantities[(quantities["id"] == claim_id) & quantities["member"].isin(complete)]
+        comps = _comparisons(q) if len(q) else []
+        p_hold = spec.thresholds.get("p_hold", 0.05)
+        p_against = spec.thresholds.get("p_against", 0.05)
+        if comps and q.groupby(["where", "low", "high"]).size().min() < n:
+            comps = []  # a member without the claim's data: not a paired design
+        verdict = lower(comps, p_hold, p_against, "paired_t") if comps else NOT_EVALUATED
+        wilcoxon = lower(comps, p_hold, p_against, "wilcoxon") if comps else NOT_EVALUATED
+        deciding = _deciding(comps, p_against)
+        rows.append(
+            {
+                "id": claim_id,
+                "n_members": n,
+                "n_lost": n_lost,
+                "n_holds": k,
+                "share": k / n if n else math.nan,
+                "ci_low": low,
+                "ci_high": high,
+                "panel_verdict": verdict,
+                "panel_wilcoxon": wilcoxon,
+                "deciding": _describe(deciding) if deciding else "",
+                "p_paired_t": deciding.p["paired_t"] if deciding else math.nan,
+                "p_wilcoxon": deciding.p["wilcoxon"] if deciding else math.nan,
+            }
+        )
+    return pd.DataFrame(rows)
+
+
+def _deciding(comps: Sequence[Comparison], p_against: float) -> Comparison | None:
+    """The comparison that decides the verdict: one significantly against the claim if any
+    (the most significant), else the one with the largest p (the weakest link)."""
+    if not comps:
+        return None
+    against = [c for c in comps if c.mean_low > c.mean_high and c.p["paired_t"] < p_against]
+    if against:
+        return min(against, key=lambda c: c.p["paired_t"])
+    return max(comps, key=lambda c: (c.mean_low >= c.mean_high, c.p["paired_t"]))
+
+
+def _describe(c: Comparison) -> str:
+    where = "" if c.where in ("both", "") else f"{c.where}: "
+    return f"{where}{c.low} {c.mean_low:.3g} < {c.high} {c.mean_high:.3g}"
+
+
+def claim_setup(claim_id: str) -> str:
+    """The setup a claim is about (``A``, ``B``), or ``""`` (S4.1: a synthetic test)."""
+    text = _spec(claim_id).claim
+    return text[6] if text.startswith("Setup ") else ""
+
+
+def correlations(
+    quantities: pd.DataFrame, members: pd.DataFrame, devices: Mapping[str, str] | None = None
+) -> pd.DataFrame:
+    """Spearman's ρ of each claim's member margin (:func:`margins`) with each drawn parameter,
+    over the complete members: id, parameter, rho, p (NaN where either does not vary) and
+    ``can_act`` (False where the parameter belongs to the other setup: ``devices`` maps a
+    parameter to its setup, :attr:`sims.panel.Parameter.device`)."""
+    devices = devices or {}
+    complete = members[members["status"] == "complete"]
+    params = [c for c in members.columns if c not in ("member", "seed", "status", "lost")]
+    m = margins(quantities)
+    rows = []
+    for claim_id, rows_m in m.groupby("id", sort=False):
+        joined = complete.merge(rows_m, on="member")
+        for name in params:
+            x, y = joined[name].to_numpy(float), joined["margin"].to_numpy(float)
+            if len(x) < 3 or np.ptp(x) == 0 or np.ptp(y) == 0:
+                rho, p = math.nan, math.nan
+            else:
+                r = stats.spearmanr(x, y)
+                rho, p = float(r.statistic), float(r.pvalue)
+            device, setup = devices.get(name, ""), claim_setup(claim_id)
+            can_act = not (device and setup and device != setup)
+            rows.append({"id": claim_id, "parameter": name, "rho": rho, "p": p, "can_act": can_act})
+    return pd.DataFrame(rows, columns=["id", "parameter", "rho", "p", "can_act"])
+
+
+def negative_control(correlation: pd.DataFrame) -> tuple[int, int]:
+    """The (claim, parameter) pairs that cannot act (``can_act`` False) with a correlation, and
+    how many of them pass an uncorrected p < :data:`P_CORRELATION`: by chance alone."""
+    cannot = correlation[~correlation["can_act"].astype(bool) & correlation["p"].notna()]
+    return len(cannot), int((cannot["p"] < P_CORRELATION).sum())
+
+
+def decided_by(correlation: pd.DataFrame) -> pd.Series:
+    """Per claim: the parameters that can act on it whose correlation passes p <
+    :data:`P_CORRELATION` after Bonferroni's correction over them (strongest first, as
+    ``name ρ +0.71``), or "none"."""
+    out = {}
+    for claim_id, rows in correlation.groupby("id", sort=False):
+        rows = rows[rows["can_act"].astype(bool)]
+        limit = P_CORRELATION / max(1, int(rows["p"].notna().sum()))
+        sig = rows[rows["p"] < limit].sort_values("rho", key=np.abs, ascending=False)
+        out[claim_id] = (
+            ", ".join(f"{r.parameter} ρ {r.rho:+.2f}" for r in sig.itertuples()) or "none"
+        )
+    return pd.Series(out, dtype=object)
+
+
+def claims_with_panel(
+    paper: pd.DataFrame, panel: pd.DataFrame, correlation: pd.DataFrame
+) -> pd.DataFrame:
+    """The paper-style claims table (member 0) with the panel's columns after it: panel_share
+    ("k/n"), panel_ci (95 % Wilson, %), panel_verdict, panel_p (paired t of the deciding
+    inequality), panel_wilcoxon_p, panel_basis, decided_by (:func:`decided_by`)."""
+    p = panel.set_index("id")
+    by = decided_by(correlation) if len(correlation) else pd.Series(dtype=object)
+    out = paper.copy()
+    rows = [p.loc[i] for i in out["id"]]
+    out["panel_share"] = [f"{int(r.n_holds)}/{int(r.n_members)}" for r in rows]
+    out["panel_ci"] = [
+        "n/a" if r.ci_low != r.ci_low else f"{100 * r.ci_low:.0f}–{100 * r.ci_high:.0f} %"
+        for r in rows
+    ]
+    out["panel_verdict"] = [r.panel_verdict for r in rows]
+    out["panel_p"] = [_fmt_p(r.p_paired_t) for r in rows]
+    out["panel_wilcoxon_p"] = [_fmt_p(r.p_wilcoxon) for r in rows]
+    out["panel_basis"] = [_basis(r) for r in rows]
+    out["decided_by"] = [by.get(i, "none") for i in out["id"]]
+    return out
+
+
+def _basis(r) -> str:
+    text = f"{int(r.n_members)} members, 1 session a case each"
+    if r.n_lost:
+        text += f"; {int(r.n_lost)} lost the device (left out)"
+    if r.deciding:
+        text += f"; deciding: {r.deciding}"
+    return text
+
+
+PANEL_RULE_TEXT = (
+    "*Panel*: the same claim over a panel of simulated experimenters and devices (README, Panel; "
+    "member 0 is the run above). *share*: members whose own verdict holds, with a 95 % Wilson "
+    "interval; *panel verdict*: each of the claim's inequalities tested across members by a "
+    "paired t-test on the member values (the member is the unit of replication), under the "
+    "claim's own rule (p < 0.05, or 0.001 where the paper marks ***); *panel p*: the paired t "
+    "p-value of the deciding inequality (Wilcoxon signed-rank beside it); *decided by*: drawn "
+    "parameters of the claim's setup whose Spearman correlation with the member's margin has "
+    "p < 0.05 after Bonferroni's correction over them."
+)
+
+
+def panel_markdown(table: pd.DataFrame, rule_text: str) -> str:
+    """The claims table with the panel columns as Markdown (``rule_text``: the paper-style
+    verdicts' rule, :data:`analysis.claims.RULE_TEXT`)."""
+    lines = [
+        "# The paper's claims, checked",
+        "",
+        "Generated by `uv run snakemake --cores all claims` (analysis/claims.py, "
+        "analysis/panel.py); do not edit.",
+        "",
+        rule_text,
+        "",
+        PANEL_RULE_TEXT,
+        "",
+        "| id | section | claim | rule | measured | verdict | with Welch's t | basis "
+        "| why (as far as the simulation shows) | panel share | 95 % CI | panel verdict "
+        "| panel p (paired t) | Wilcoxon p | panel basis | decided by |",
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|",
+    ]
+    cols = ["id", "section", "claim", "rule", "measured"]
+    for r in table.itertuples(index=False):
+        d = r._asdict()
+        cells = [str(d[c]) for c in cols] + [f"**{d['verdict']}**", str(d["welch"])]
+        cells += [str(d["basis"]), str(d["why"]), d["panel_share"], d["panel_ci"]]
+        cells += [f"**{d['panel_verdict']}**", d["panel_p"], d["panel_wilcoxon_p"]]
+        cells += [d["panel_basis"], d["decided_by"]]
+        lines.append("| " + " | ".join(x.replace("|", "/") for x in cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def read_outcomes(outcomes: Sequence[Mapping]) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """The members' verdicts (member, id, verdict; every claim ``lost`` for a member that lost
+    the device) and inequalities (member plus :func:`analysis.claims.quantities_frame`'s
+    columns), from their outcomes (:func:`sims.panel.run_member`)."""
+    columns = ["id", "where", "low", "high", "low_value", "high_value"]
+    verdicts, quantities = [], []
+    for o in outcomes:
+        if o["status"] == "complete":
+            v = pd.DataFrame(o["verdicts"], columns=["id", "verdict"])
+            q = pd.DataFrame(o["quantities"], columns=columns)
+        else:
+            v = pd.DataFrame({"id": [s.id for s in CLAIMS], "verdict": LOST})
+            q = pd.DataFrame(columns=columns)
+        verdicts.append(v.assign(member=o["member"]))
+        quantities.append(q.assign(member=o["member"]))
+    return (
+        pd.concat(verdicts, ignore_index=True)[["member", "id", "verdict"]],
+        pd.concat(quantities, ignore_index=True)[["member", *columns]],
+    )
+
+
+def members_table(members: pd.DataFrame, outcomes: Sequence[Mapping]) -> pd.DataFrame:
+    """The members' parameter table (:func:`sims.panel.members_frame`) with each member's
+    status (``complete`` or ``lost``) and what it lost (the sessions that left the regime)."""
+    status = {o["member"]: o["status"] for o in outcomes}
+    lost = {o["member"]: "; ".join(o["lost"]) for o in outcomes}
+    out = members.copy()
+    out.insert(2, "status", [status[m] for m in out["member"]])
+    out["lost"] = [lost[m] for m in out["member"]]
+    return out
+
+
+def summary_markdown(claims: pd.DataFrame) -> str:
+    """The README's panel table: per claim, the paper-style verdict (member 0), the share of
+    members for which it holds with its 95 % interval, the panel verdict, its paired p and what
+    decides it (``claims``: :func:`claims_with_panel`'s table)."""
+    lines = [
+        "| id | claim | paper-style (member 0) | members holding | 95 % CI | panel verdict "
+        "| paired t p | Wilcoxon p | decided by (Spearman, Bonferroni p < 0.05) |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for r in claims.itertuples(index=False):
+        cells = [r.id, r.claim, r.verdict, r.panel_share, r.panel_ci, f"**{r.panel_verdict}**"]
+        cells += [r.panel_p, r.panel_wilcoxon_p, r.decided_by]
+        lines.append("| " + " | ".join(str(x).replace("|", "/") for x in cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def members_markdown(members: pd.DataFrame) -> str:
+    """The README's members table: one row a parameter, one column a member (4 significant
+    digits), then each member's status."""
+    params = [c for c in members.columns if c not in ("member", "seed", "status", "lost")]
+    head = "| parameter | " + " | ".join(f"m{m}" for m in members["member"]) + " |"
+    lines = [head, "|---|" + "---|" * len(members)]
+    for name in params:
+        cells = [f"{v:.4g}" for v in members[name]]
+        lines.append(f"| {name} | " + " | ".join(cells) + " |")
+    lines.append("| status | " + " | ".join(members["status"]) + " |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,388 @@
+"""The panel of simulated experimenters and devices (issue 16): its members' parameters and configs.
+
+A **member** is one simulated experimenter on one device of each kind: a draw of the unknowns the
+paper does not give and this project chose (the hand, the devices, the realism knobs' values).
+Each drawn quantity is a :class:`Parameter` of :data:`PARAMETERS`: its name (unit in it), what it
+sets in the config, and its value in the reference configuration. Its range is config
+(``panel.parameters``: ``low``, ``high``, ``scale``), each with its source beside it in
+``workflow/config/default.yaml``.
+
+Members are drawn by :func:`draw_members` with a Latin hypercube whose centred discrepancy is
+optimised (:class:`scipy.stats.qmc.LatinHypercube`, ``optimization="random-cd"``), reproducibly
+from ``panel.seed``. Chosen over Sobol (balanced only for powers of two) and Halton: for 11 or 63
+points in 23 dimensions scrambled Halton is no more even than the best of 20 random designs
+(centred L2 discrepancy 13.5 against 10.1 for 11 points, 2.32 against 2.14 for 63), the optimised
+Latin hypercube is (10.3 and 1.66), and it puts every member's value of each parameter in a
+different 1/(M − 1) stratum of its range, which the rank correlations of the panel need.
+**Member 0 is the reference configuration** (every parameter at its configured value), so the
+paper-style table is member 0's. Member k runs every case with session seed k (a paired design:
+its cases share one experimenter's draws).
+
+Parameters that set a ratio or a factor (``stiction_ratio``, the ``*_factor`` ones) act on the
+member's drawn levels: the breakaway levels are ``stiction_ratio`` × the member's Coulomb levels.
+"""
+
+from __future__ import annotations
+
+import copy
+import functools
+import json
+import math
+import shutil
+import subprocess
+import sys
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy.stats import qmc
+
+from sims.config import ConfigError
+
+__all__ = [
+    "PARAMETERS",
+    "Parameter",
+    "check_panel",
+    "draw_members",
+    "member_config",
+    "member_seed",
+    "members_frame",
+    "outcome_from_tables",
+    "run_member",
+    "write_outcome",
+]
+
+
+@dataclass(frozen=True)
+class Parameter:
+    """One drawn unknown: how it reads its reference value from a config and how it sets it.
+
+    ``apply`` changes a config in place; ``reference`` returns the value the reference
+    configuration has (member 0's); ``integer`` rounds the draw to whole numbers (a count of ticks);
+    ``device``: the setup it belongs to (``A``, ``B``), or ``""`` for the experimenter and the
+    knobs of both (a Setup B parameter cannot act on a Setup A session: the panel's analysis uses
+    those pairs as a negative control).
+    """
+
+    name: str
+    what: str
+    reference: Callable[[Mapping], float]
+    apply: Callable[[dict, float], None]
+    integer: bool = False
+    device: str = ""
+
+
+def _key(*path: str) -> tuple[Callable[[Mapping], float], Callable[[dict, float], None]]:
+    """A parameter that is one config key."""
+
+    def get(config: Mapping) -> float:
+        node = config
+        for p in path:
+            node = node[p]
+        return float(node)
+
+    def put(config: dict, value: float) -> None:
+        node = config
+        for p in path[:-1]:
+            node = node[p]
+        node[path[-1]] = value
+
+    return get, put
+
+
+def _scale_list(*path: str) -> tuple[Callable[[Mapping], float], Callable[[dict, float], None]]:
+    """A factor on a list-valued key (the reference is 1)."""
+
+    def put(config: dict, value: float) -> None:
+        node = config
+        for p in path[:-1]:
+            node = node[p]
+        node[path[-1]] = [value * x for x in node[path[-1]]]
+
+    return (lambda config: 1.0), put
+
+
+def _stiction_reference(config: Mapping) -> float:
+    a = config["setup_a"]["plant"]
+    return a["static_friction_positive_n"] / a["friction_positive_n"]
+
+
+def _stiction_apply(config: dict, ratio: float) -> None:
+    a, b = config["setup_a"]["plant"], config["setup_b"]["plant"]
+    a["static_friction_positive_n"] = ratio * a["friction_positive_n"]
+    a["static_friction_negative_n"] = ratio * a["friction_negative_n"]
+    b["static_friction_nm"] = [ratio * f for f in b["friction_nm"]]
+
+
+def _stribeck_apply(config: dict, factor: float) -> None:
+    config["setup_a"]["plant"]["stribeck_velocity_m_per_s"] *= factor
+    config["setup_b"]["plant"]["stribeck_velocity_rad_per_s"] *= factor
+
+
+def _delay_apply(config: dict, ticks: float) -> None:
+    for setup in ("setup_a", "setup_b"):
+        config[setup]["plant"]["actuation_delay_ticks"] = int(ticks)
+
+
+def _b_friction_apply(config: dict, factor: float) -> None:
+    plant = config["setup_b"]["plant"]
+    plant["friction_nm"] = [factor * f for f in plant["friction_nm"]]
+    plant["viscous_friction_nm_s_per_rad"] = [
+        factor * c for c in plant["viscous_friction_nm_s_per_rad"]
+    ]
+
+
+def _keyed(name: str, dotted: str) -> Parameter:
+    """A parameter that is the one config key ``dotted`` (its device from the key's section)."""
+    get, put = _key(*dotted.split("."))
+    device = {"setup_a": "A", "setup_b": "B"}.get(dotted.split(".")[0], "")
+    return Parameter(name, dotted, get, put, device=device)
+
+
+def _delay_reference(config: Mapping) -> float:
+    return float(config["setup_a"]["plant"]["actuation_delay_ticks"])
+
+
+def _one(config: Mapping) -> float:
+    return 1.0
+
+
+_B_STIFFNESS = _scale_list("setup_b", "plant", "joint_stiffness_nm_per_rad")
+
+#: Every parameter a panel can draw, in the order they are applied (Coulomb levels before the
+#: stiction ratio that multiplies them).
+PARAMETERS: dict[str, Parameter] = {
+    p.name: p
+    for p in (
+        _keyed("hand_stiffness_n_per_m", "hand.stiffness_n_per_m"),
+        _keyed("hand_damping_n_s_per_m", "hand.damping_n_s_per_m"),
+        _keyed("movement_duration_s", "hand.movement_duration_s"),
+        _keyed("movement_duration_cv", "hand.movement_duration_cv"),
+        _keyed("asynchrony_mean_s", "hand.asynchrony_mean_s"),
+        _keyed("asynchrony_sd_fraction", "hand.asynchrony_sd_fraction"),
+        _keyed("correction_gain_n_per_m_s", "hand.correction_gain_n_per_m_s"),
+        _keyed("hold_stiffness_n_per_m", "sec6.hold.stiffness_n_per_m"),
+        _keyed("hold_damping_n_s_per_m", "sec6.hold.damping_n_s_per_m"),
+        _keyed("a_belt_stiffness_n_per_m", "setup_a.plant.belt_stiffness_n_per_m"),
+        _keyed("a_belt_damping_ratio", "setup_a.plant.belt_damping_ratio"),
+        _keyed("a_friction_positive_n", "setup_a.plant.friction_positive_n"),
+        _keyed("a_friction_negative_n", "setup_a.plant.friction_negative_n"),
+        _keyed("a_rotor_inertia_kg_m2", "setup_a.plant.motor_rotor_inertia_kg_m2"),
+        Parameter(
+            "b_friction_factor",
+            "setup_b.plant.friction_nm and viscous_friction_nm_s_per_rad × factor",
+            _one,
+            _b_friction_apply,
+            device="B",
+        ),
+        _keyed("b_rotor_inertia_kg_m2", "setup_b.plant.rotor_inertia_kg_m2"),
+        Parameter(
+            "b_joint_stiffness_factor",
+            "setup_b.plant.joint_stiffness_nm_per_rad × factor",
+            *_B_STIFFNESS,
+            device="B",
+        ),
+        _keyed("b_joint_damping_ratio", "setup_b.plant.joint_damping_ratio"),
+        Parameter(
+            "stiction_ratio",
+            "static friction = ratio × Coulomb friction, both setups",
+            _stiction_reference,
+            _stiction_apply,
+        ),
+        Parameter(
+            "stribeck_velocity_factor",
+            "both setups' Stribeck velocity × factor",
+            _one,
+            _stribeck_apply,
+        ),
+        Parameter(
+            "actuation_delay_ticks",
+            "both setups' actuation_delay_ticks",
+            _delay_reference,
+            _delay_apply,
+            integer=True,
+        ),
+        _keyed("sensor_noise_sd_n", "force_sensor.noise_sd_n"),
+        _keyed("gravity_model_mass_error", "setup_b.controller.gravity_model_mass_error"),
+    )
+}
+
+
+def _ranges(panel: Mapping) -> dict[str, Mapping]:
+    ranges = dict(panel["parameters"])
+    unknown = sorted(set(ranges) - set(PARAMETERS))
+    if unknown:
+        raise ConfigError(
+            f"config key panel.parameters.{unknown[0]}: not a panel parameter (allowed: "
+            f"{', '.join(PARAMETERS)})"
+        )
+    for name, r in ranges.items():
+        if not r["low"] < r["high"]:
+            raise ConfigError(
+                f"config key panel.parameters.{name}: low = {r['low']} must be below high = "
+                f"{r['high']}"
+            )
+        if r.get("scale", "linear") == "log" and r["low"] <= 0:
+            raise ConfigError(
+                f"config key panel.parameters.{name}.low: {r['low']} is not allowed with scale "
+                "log: it must be above 0"
+            )
+    return {name: ranges[name] for name in PARAMETERS if name in ranges}
+
+
+def _value(r: Mapping, u: float, integer: bool) -> float:
+    low, high = float(r["low"]), float(r["high"])
+    if integer:  # each whole number of [low, high] equally likely
+        return float(min(math.floor(low + u * (high - low + 1)), high))
+    if r.get("scale", "linear") == "log":
+        return float(math.exp(math.log(low) + u * (math.log(high) - math.log(low))))
+    return float(low + u * (high - low))
+
+
+@functools.lru_cache(maxsize=8)
+def _design(n: int, d: int, seed: int) -> np.ndarray:
+    """``n`` points of the module's design in the unit cube of ``d`` dimensions (cached: the
+    optimisation takes about a second for a dozen points)."""
+    return qmc.LatinHypercube(d=d, optimization="random-cd", seed=seed).random(n)
+
+
+def draw_members(config: Mapping) -> list[dict[str, float]]:
+    """Every member's parameter values, member 0 first (the reference configuration).
+
+    Members 1 … M − 1 are the points of the module's design seeded with ``panel.seed``, mapped
+    onto each parameter's range (``linear``, ``log``; whole numbers for integer parameters).
+    Pure: the same config gives the same members.
+    """
+    panel = config["panel"]
+    ranges = _ranges(panel)
+    members = [{name: PARAMETERS[name].reference(config) for name in ranges}]
+    n = panel["members"] - 1
+    if n > 0 and ranges:
+        for row in _design(n, len(ranges), panel["seed"]):
+            members.append(
+                {
+                    name: _value(r, float(u), PARAMETERS[name].integer)
+                    for (name, r), u in zip(ranges.items(), row, strict=True)
+                }
+            )
+    return members
+
+
+def check_panel(config: Mapping) -> None:
+    """Raise :class:`ConfigError` if the panel's ranges are bad (naming the key) or if a member's
+    config is not one the simulation can run (naming the member and its key): before any job."""
+    from sims.config import validate
+
+    members = draw_members(config)
+    for k, values in enumerate(members[1:], start=1):
+        try:
+            validate(member_config(config, k, values))
+        except ConfigError as e:
+            drawn = ", ".join(f"{n} = {v:.4g}" for n, v in values.items())
+            raise ConfigError(f"panel member {k} ({drawn}): {e}") from None
+
+
+def member_seed(member: int) -> int:
+    """The session seed of every case of ``member`` (member 0: seed 0, the reference's)."""
+    return member
+
+
+def member_config(config: Mapping, member: int, values: Mapping[str, float]) -> dict:
+    """The complete config of one member: a deep copy of ``config`` with ``values`` applied, its
+    session seed, and its own results folder ``<results_dir>/panel/m<member>``. Member 0 is the
+    configuration itself (its ``values`` are the reference's, not re-applied: S = 1.5 × F
+    recomputed would differ from the configured S in the last bit)."""
+    out = copy.deepcopy(dict(config))
+    for name in PARAMETERS:
+        if name in values and member != 0:
+            PARAMETERS[name].apply(out, values[name])
+    out["seeds"] = [member_seed(member)]
+    out["results_dir"] = f"{config.get('results_dir', 'results')}/panel/m{member:02d}"
+    return out
+
+
+def members_frame(members: Sequence[Mapping[str, float]]):
+    """The members' parameter table: one row a member, one column a parameter."""
+    import pandas as pd
+
+    frame = pd.DataFrame(list(members))
+    frame.insert(0, "seed", [member_seed(k) for k in range(len(members))])
+    frame.insert(0, "member", np.arange(len(members)))
+    return frame
+
+
+#: What a job's log says when the member's experimenter lost the device: a session left the
+#: physical regime (:mod:`sims.regime`), or a joint could not be identified (:mod:`sims.identify`).
+LOST_MARKS = ("left the physical regime", "could not be identified")
+
+
+def outcome_from_tables(member: int, claims_csv: str, quantities_csv: str) -> dict:
+    """A complete member's outcome: its verdicts (id, verdict) and measured inequalities, read
+    from its paper-style claims tables."""
+    import pandas as pd
+
+    verdicts = pd.read_csv(claims_csv, keep_default_na=False)[["id", "verdict"]]
+    quantities = pd.read_csv(quantities_csv, keep_default_na=False)
+    return {
+        "member": member,
+        "status": "complete",
+        "lost": [],
+        "verdicts": verdicts.to_dict("records"),
+        "quantities": quantities.to_dict("records"),
+    }
+
+
+def _lost_sessions(root: Path) -> list[str]:
+    lost = []
+    for log in sorted(root.rglob("*.log")):
+        for line in log.read_text(errors="replace").splitlines():
+            if any(mark in line for mark in LOST_MARKS):
+                lost.append(f"{log.relative_to(root).with_suffix('')}: {line.strip()}")
+                break
+    return lost
+
+
+def run_member(
+    member: int, config_path: str, cores: int, log_path: str, keep_logs: bool = False
+) -> dict:
+    """Run one member's paper-style reproduction (a nested ``snakemake paper_claims`` on its
+    config, every job tried: ``--keep-going``; its output to this process's stderr, the job's log
+    ``log_path``) and return its outcome.
+
+    ``complete``: its verdicts and inequalities (:func:`outcome_from_tables`). ``lost``: a session
+    left the physical regime (the experimenter lost the device); the sessions and the messages are
+    listed and the member counts as lost, not as an error. Any other failure raises, naming the
+    log. The member's session logs are removed afterwards unless ``keep_logs``.
+    """
+    import yaml
+
+    config = yaml.safe_load(Path(config_path).read_text())
+    root = Path(config["results_dir"])
+    cmd = [sys.executable, "-m", "snakemake", "paper_claims", "--cores", str(cores)]
+    cmd += ["--nolock", "--keep-going", "--quiet", "rules", "--configfile", config_path]
+    sys.stderr.flush()
+    done = subprocess.run(cmd, stdout=sys.stderr, stderr=subprocess.STDOUT, check=False)
+    try:
+        if done.returncode == 0:
+            tables = root / "tables"
+            return outcome_from_tables(
+                member, str(tables / "claims_paper.csv"), str(tables / "claims_quantities.csv")
+            )
+        lost = _lost_sessions(root)
+        if not lost:
+            raise RuntimeError(
+                f"panel member {member}: its run failed (exit {done.returncode}) without a "
+                f"session leaving the physical regime; see {log_path}"
+            )
+        return {"member": member, "status": "lost", "lost": lost, "verdicts": [], "quantities": []}
+    finally:
+        if not keep_logs:
+            shutil.rmtree(root / "runs", ignore_errors=True)
+
+
+def write_outcome(outcome: Mapping, path: str) -> None:
+    """Write a member's outcome as JSON (whole or not at all)."""
+    from sims.files import write_text
+
+    write_text(path, json.dumps(outcome, indent=1, sort_keys=True) + "\n")

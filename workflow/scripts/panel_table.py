@@ -1,0 +1,19 @@
+"""Snakemake script of rule panel_table."""
+
+import json
+from pathlib import Path
+
+from analysis.panel import correlations, members_table, panel_claims, read_outcomes
+from sims.files import start_job, write_csv
+from sims.panel import PARAMETERS, members_frame
+
+start_job(snakemake.log[0])
+outcomes = [json.loads(Path(p).read_text()) for p in snakemake.input.outcomes]
+members = members_table(members_frame(snakemake.params.members), outcomes)
+verdicts, quantities = read_outcomes(outcomes)
+out = snakemake.output
+write_csv(members, out.members, index=False)
+write_csv(verdicts, out.verdicts, index=False)
+write_csv(panel_claims(verdicts, quantities, members), out.claims, index=False)
+devices = {name: p.device for name, p in PARAMETERS.items()}
+write_csv(correlations(quantities, members, devices), out.correlation, index=False)
