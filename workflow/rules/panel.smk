@@ -37,7 +37,7 @@ rule panel_member:
         R("panel/m{member}/run.log"),
     params:
         keep_logs=config["panel"]["keep_logs"],
-    threads: workflow.cores
+    threads: 2  # chosen: a nested run takes its sessions two at a time; on more cores several run side by side
     wildcard_constraints:
         member=r"0[1-9]|[1-9]\d+",
     script:

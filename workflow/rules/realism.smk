@@ -31,7 +31,7 @@ rule realism_claims:
         R("realism/{variant}/claims.log"),
     params:
         runs=lambda w: R(f"realism/{w.variant}/runs"),
-    threads: workflow.cores
+    threads: 2  # chosen: a nested run takes its sessions two at a time; on more cores several run side by side
     wildcard_constraints:
         variant="|".join(VARIANTS),
     shell:
