@@ -91,6 +91,11 @@ def _key(*path: str) -> tuple[Callable[[Mapping], float], Callable[[dict, float]
     return get, put
 
 
+def _one(config: Mapping) -> float:
+    """The reference value of a factor or ratio parameter: 1."""
+    return 1.0
+
+
 def _scale_list(*path: str) -> tuple[Callable[[Mapping], float], Callable[[dict, float], None]]:
     """A factor on a list-valued key (the reference is 1)."""
 
@@ -100,7 +105,7 @@ def _scale_list(*path: str) -> tuple[Callable[[Mapping], float], Callable[[dict,
             node = node[p]
         node[path[-1]] = [value * x for x in node[path[-1]]]
 
-    return (lambda config: 1.0), put
+    return _one, put
 
 
 def _stiction_reference(config: Mapping) -> float:
@@ -142,10 +147,6 @@ def _keyed(name: str, dotted: str) -> Parameter:
 
 def _delay_reference(config: Mapping) -> float:
     return float(config["setup_a"]["plant"]["actuation_delay_ticks"])
-
-
-def _one(config: Mapping) -> float:
-    return 1.0
 
 
 _B_STIFFNESS = _scale_list("setup_b", "plant", "joint_stiffness_nm_per_rad")
