@@ -11,6 +11,8 @@ Equations are numbered as in the paper (``../shared/paper``):
   extrapolated as in Sec. 2.3;
 - :class:`AlgFC` is listing (22) with line (22e) read as ``-F_n < f_m < F_p`` (the reading notes);
 - :class:`AlgFC2` is listing (23) with (23c)/(23e) read as a ramp of w clamped to [0, 1];
+- :class:`AlgFCSaw` is (22) with an encoder-triggered saw-wave dither, the paper's future work
+  (Sec. 4.2, after Aung et al. [12]);
 - :data:`CASES` maps the names a user types (``NC``, ``PD``, ``algFC2`` …) to their construction.
 
 The per-joint loop is plain Python on floats on purpose: for one to three joints numpy's per-call
@@ -30,6 +32,7 @@ __all__ = [
     "CASES",
     "AlgFC",
     "AlgFC2",
+    "AlgFCSaw",
     "Compensator",
     "CompensatorSettings",
     "FrictionLaw",
@@ -310,6 +313,71 @@ class AlgFC:
         return out
 
 
+class AlgFCSaw(AlgFC):
+    """algFC (22) with an encoder-triggered saw-wave dither in place of (22f): case ``PD_saw``.
+
+    Sec. 4.2 of the paper leaves for future study the combination of (18) with the dither of
+    Aung et al. [12] (Aung, Kikuuwe and Yamamoto, "Friction compensation of geared actuators with
+    high presliding stiffness", ASME J. Dyn. Syst. Meas. Control 137(1), 2015), described there as
+    "a saw wave-like signal and the signal reversal is triggered by the change in the encoder
+    counts". [12]'s exact law was not available here (only its abstract); this is the nearest
+    scheme built from that sentence, with the extremes and the period of (22f), so that it differs
+    from PD only in waveform and trigger:
+
+    - the dither ramps linearly from 0 towards its level: R_d·F_p in the positive direction,
+      −R_d·F_n in the negative one (the extremes of (22f)'s sine with its offset);
+    - a change of the joint's encoder reading reverses it: the sign flips and the ramp restarts
+      from 0;
+    - without a change the ramp reaches its level in N = round(π/(Ω_d T)) − 1 steps and then
+      reverses by itself, so that a joint that never moves sees a saw wave of period
+      2(N + 1)T ≈ 2π/Ω_d, (22f)'s period.
+
+    As in (22f/h) the dither is applied only in the static state; f_m's decay (18) is algFC's.
+    The saw enters (22) as the offset of (22f) with a zero sine amplitude, so that algFC's step is
+    shared and PD's arithmetic is untouched.
+    """
+
+    def __init__(self, settings: CompensatorSettings) -> None:
+        w, T = settings.dither_frequency_rad_per_s, settings.time_step_s
+        if not math.pi / 2 >= abs(w) * T > 0:
+            raise ValueError(
+                f"Omega_d = {w!r} rad/s is not allowed for the saw-wave dither: its half period "
+                f"π/|Ω_d| must span at least 2 steps of T = {T} s "
+                f"(0 < |Ω_d| ≤ {math.pi / (2 * T):.4g} rad/s)"
+            )
+        super().__init__(settings)
+        self._ramp_steps = round(math.pi / (abs(w) * T)) - 1
+        r = settings.dither_ratio
+        self._level_up = [r[i] * self._fp[i] for i in range(self.n_joints)]
+        self._level_down = [-r[i] * self._fn[i] for i in range(self.n_joints)]
+        self._dither_amp = [0.0] * self.n_joints
+        self.reset([0.0] * self.n_joints)
+
+    def reset(self, p0: Sequence[float]) -> None:
+        """Start with no elastic displacement and the saw at 0, ramping upwards."""
+        super().reset(p0)
+        self._p_last = [float(x) for x in p0]
+        self._sign = [1] * self.n_joints
+        self._steps = [0] * self.n_joints
+        self._dither_off = [0.0] * self.n_joints
+
+    def step(
+        self, p: Sequence[float], t: float, alpha: Sequence[float] | None = None
+    ) -> list[float]:
+        """Advance the saw on encoder positions ``p`` (a count change reverses it), then (22)."""
+        n_ramp = self._ramp_steps
+        for i in range(self.n_joints):
+            steps = self._steps[i] + 1
+            if p[i] != self._p_last[i] or steps > n_ramp:
+                self._sign[i] = -self._sign[i]
+                steps = 0
+            self._p_last[i] = p[i]
+            self._steps[i] = steps
+            level = self._level_up[i] if self._sign[i] > 0 else self._level_down[i]
+            self._dither_off[i] = level * steps / n_ramp
+        return super().step(p, t, alpha)
+
+
 class AlgFC2:
     """algFC2, listing (23): algFC with α adjusted on line between α_N and α_H.
 
@@ -382,7 +450,7 @@ class AlgFC2:
     static = property(lambda self: self.inner.static)
 
 
-Compensator = NoCompensation | AlgFC | AlgFC2
+Compensator = NoCompensation | AlgFC | AlgFCSaw | AlgFC2
 
 
 @dataclass(frozen=True)
@@ -422,6 +490,10 @@ def _need6(case: str, s6: Sec6Settings | None) -> Sec6Settings:
     return s6
 
 
+def _pd_saw(s: CompensatorSettings, _: Sec6Settings | None) -> Compensator:
+    return AlgFCSaw(s)
+
+
 def _alpha_n(s: CompensatorSettings, s6: Sec6Settings | None) -> Compensator:
     s6 = _need6("alpha_N", s6)
     return AlgFC(s.with_(alpha_per_s=s6.alpha_nominal_per_s, dither_ratio=s6.dither_ratio))
@@ -446,13 +518,15 @@ def _alg_fc2(s: CompensatorSettings, s6: Sec6Settings | None) -> Compensator:
 #: The cases of the paper, by the name a user types. Sec. 5: NC (no compensation), C (α = 0,
 #: R_d = 0, Mahvash & Okamura's compensator extended by Φ), CD (C with dither), P (α > 0,
 #: R_d = 0) and PD (α > 0 with dither, the proposed method). Sec. 6.2: alpha_N (α ≡ α_N),
-#: alpha_H (α ≡ α_H) and algFC2 (on-line α), each with Sec. 6's R_d.
+#: alpha_H (α ≡ α_H) and algFC2 (on-line α), each with Sec. 6's R_d. Issue 18 (the paper's future
+#: work, Sec. 4.2): PD_saw, PD with the encoder-triggered saw-wave dither (:class:`AlgFCSaw`).
 CASES: dict[str, Callable[[CompensatorSettings, Sec6Settings | None], Compensator]] = {
     "NC": _nc,
     "C": _c,
     "CD": _cd,
     "P": _p,
     "PD": _pd,
+    "PD_saw": _pd_saw,
     "alpha_N": _alpha_n,
     "alpha_H": _alpha_h,
     "algFC2": _alg_fc2,

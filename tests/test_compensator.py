@@ -11,6 +11,7 @@ from sims.compensator import (
     CASES,
     AlgFC,
     AlgFC2,
+    AlgFCSaw,
     CompensatorSettings,
     FrictionLaw,
     NoCompensation,
@@ -212,7 +213,7 @@ def test_cases_presets():
     law = FrictionLaw(35.0, 25.0)
     s = CompensatorSettings((K,), (law,), (20.0,), (1.0,), 2 * math.pi * 15, T)
     s6 = Sec6Settings((20.0,), (500.0,), 0.01, (0.01,), (0.5,))
-    assert set(CASES) == {"NC", "C", "CD", "P", "PD", "alpha_N", "alpha_H", "algFC2"}
+    assert set(CASES) == {"NC", "C", "CD", "P", "PD", "PD_saw", "alpha_N", "alpha_H", "algFC2"}
     assert isinstance(build_compensator("NC", s), NoCompensation)
     expect = {"C": (0.0, 0.0), "CD": (0.0, 1.0), "P": (20.0, 0.0), "PD": (20.0, 1.0)}
     for case, (alpha, rd) in expect.items():
@@ -221,6 +222,8 @@ def test_cases_presets():
     assert build_compensator("alpha_H", s, s6).settings.alpha_per_s == (500.0,)
     assert build_compensator("alpha_N", s, s6).settings.dither_ratio == (0.5,)
     assert isinstance(build_compensator("algFC2", s, s6), AlgFC2)
+    saw = build_compensator("PD_saw", s)
+    assert isinstance(saw, AlgFCSaw) and saw.settings == s  # PD's α and R_d, its own waveform
     with pytest.raises(ValueError, match="case = 'XX' is not known; allowed: NC"):
         build_compensator("XX", s)
 
@@ -255,3 +258,70 @@ def test_phi_term_uses_model_velocity_eq22j():
     assert f[-1] == pytest.approx(35.0 + c * v, rel=1e-9)
     f, _, _, _ = run(make(phi=PiecewiseLinear.linear(c)), -v * T * np.arange(500))
     assert f[-1] == pytest.approx(-25.0 - c * v, rel=1e-9)
+
+
+# -- the encoder-triggered saw-wave dither (issue 18; AlgFCSaw's docstring) ------------------------
+
+
+def make_saw(fp=35.0, fn=25.0, alpha=20.0, rd=1.0, omega=2 * math.pi * 15, t=T) -> AlgFCSaw:
+    law = FrictionLaw(fp, fn)
+    return AlgFCSaw(CompensatorSettings((K,), (law,), (alpha,), (rd,), omega, t))
+
+
+def test_saw_on_a_joint_that_never_moves_has_the_sine_dithers_extremes_and_period():
+    fp, fn, rd = 35.0, 25.0, 0.8
+    _, _, fd, static = run(make_saw(fp=fp, fn=fn, rd=rd), np.zeros(200))
+    assert static.all()
+    # Ω_d = 30π rad/s, T = 1 ms: π/(Ω_d T) = 33.3 → N = 32 ramp steps, a period of 66 steps.
+    n = 32
+    up = rd * fp * np.arange(1, n + 1) / n  # the first step already ramps: 1/N of the level
+    down = -rd * fn * np.arange(0, n + 1) / n
+    np.testing.assert_allclose(fd[:n], up, rtol=1e-12)
+    np.testing.assert_allclose(fd[n : 2 * n + 1], down, rtol=1e-12, atol=1e-12)
+    assert fd[2 * n + 1] == 0.0 and fd[2 * n + 2] == pytest.approx(rd * fp / n)
+    np.testing.assert_allclose(fd[66:132], fd[:66])  # period 66 ms ≈ 2π/Ω_d = 66.7 ms
+    assert fd.max() == pytest.approx(rd * fp) and fd.min() == pytest.approx(-rd * fn)
+
+
+def test_saw_reverses_at_an_encoder_count_change():
+    res = 5e-6  # one count of Setup A (Sec. 2.1)
+    p = np.zeros(40)
+    p[10:] = res  # one count at step 10 (f_m stays static: K·res = 6 N < F_p)
+    _, _, fd, static = run(make_saw(rd=1.0), p)
+    assert static.all()
+    assert fd[9] == pytest.approx(35.0 * 10 / 32)  # ramping up (step 0 is 1/N of the level)
+    assert fd[10] == 0.0  # the count change reverses it and restarts the ramp
+    assert fd[11] == pytest.approx(-25.0 / 32)  # now towards -R_d F_n
+    p[20:] = 0.0  # and back: reversed again
+    _, _, fd, _ = run(make_saw(rd=1.0), p)
+    assert fd[20] == 0.0 and fd[21] == pytest.approx(35.0 / 32)
+
+
+def test_saw_is_off_in_the_kinetic_state():
+    _, fm, fd, static = run(make_saw(), 1e-3 * T * np.arange(200))  # 1 mm/s saturates f_m
+    assert not static[-1] and fm[-1] == 35.0 and fd[-1] == 0.0
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    st.lists(st.integers(-3, 3), min_size=2, max_size=300),
+    st.floats(0.0, 200.0),
+    st.floats(0.0, 2.0),
+)
+def test_saw_changes_only_the_dither(counts, alpha, rd):
+    """f_m and q are (22)'s whatever the dither, and the saw stays within (22f)'s extremes."""
+    p = 5e-6 * np.cumsum(counts)
+    pd_ = make(alpha=alpha, rd=rd)
+    _, fm_pd, _, static_pd = run(pd_, p)
+    saw = make_saw(alpha=alpha, rd=rd)
+    f, fm, fd, static = run(saw, p)
+    np.testing.assert_array_equal(fm, fm_pd)
+    np.testing.assert_array_equal(static, static_pd)
+    assert np.all(fd <= rd * 35.0 + 1e-12) and np.all(fd >= -rd * 25.0 - 1e-12)
+    np.testing.assert_allclose(f, fm + fd, atol=1e-9)  # Φ ≡ 0 here
+
+
+@pytest.mark.parametrize("omega", [0.0, 2000.0, float("inf")])
+def test_saw_refuses_a_period_the_time_step_cannot_represent(omega):
+    with pytest.raises(ValueError, match=r"Omega_d = .* not allowed"):
+        make_saw(omega=omega)

@@ -34,14 +34,14 @@ properties:
   cases:
     description: Compensator cases of Sec. 5 to run (names as in sims.compensator.CASES).
     type: array
-    items: {enum: [NC, C, CD, P, PD, alpha_N, alpha_H, algFC2]}
+    items: {enum: [NC, C, CD, P, PD, PD_saw, alpha_N, alpha_H, algFC2]}
     minItems: 1
     uniqueItems: true
     default: [NC, C, CD, P, PD]
   sec6_cases:
     description: Cases of Sec. 6.2 to run.
     type: array
-    items: {enum: [NC, C, CD, P, PD, alpha_N, alpha_H, algFC2]}
+    items: {enum: [NC, C, CD, P, PD, PD_saw, alpha_N, alpha_H, algFC2]}
     minItems: 1
     uniqueItems: true
     default: [alpha_N, alpha_H, algFC2]
@@ -560,6 +560,95 @@ properties:
             maximum: 0.5
             default: 0.05
 
+  guidelines:
+    description: >
+      The paper's future work (issue 18; sims.guidelines, analysis.guidelines; README
+      "Guidelines"): sweeps of the compensator's design parameters on member 0 (maps) and over
+      the panel's first members (curves), and PD_saw (the encoder-triggered saw-wave dither)
+      against PD. Axes: stiffness_ratio K/K_b (K_b the belt's or joint 0's drive stiffness),
+      dither_ratio R_d, alpha_per_s α (1/s), dither_frequency_hz Ω_d/2π (Hz),
+      velocity_threshold_factor V_W / the configured V_W, alpha_high_per_s α_H (1/s).
+    type: object
+    additionalProperties: false
+    required: [members, saw_members, sec5_cycles, grids, panel_grids]
+    properties:
+      members:
+        description: The curves run on panel members 0 … members − 1 (at most panel.members).
+        type: integer
+        minimum: 1
+        default: 12
+      saw_members:
+        description: The saw comparison runs on panel members 0 … saw_members − 1 (at most panel.members).
+        type: integer
+        minimum: 1
+        default: 12
+      sec5_cycles:
+        description: Sec. 5 cycles of a sweep's session (the saw comparison keeps experiment.n_cycles).
+        type: integer
+        minimum: 1
+        default: 10
+      grids:
+        description: >
+          Member 0's values of each axis (the maps and member 0's sweeps).
+        type: object
+        additionalProperties: false
+        required: [stiffness_ratio, dither_ratio, alpha_per_s, dither_frequency_hz, velocity_threshold_factor, alpha_high_per_s]
+        properties:
+          stiffness_ratio:
+            type: array
+            minItems: 1
+            items: {type: number}
+          dither_ratio:
+            type: array
+            minItems: 1
+            items: {type: number}
+          alpha_per_s:
+            type: array
+            minItems: 1
+            items: {type: number}
+          dither_frequency_hz:
+            type: array
+            minItems: 1
+            items: {type: number}
+          velocity_threshold_factor:
+            type: array
+            minItems: 1
+            items: {type: number}
+          alpha_high_per_s:
+            type: array
+            minItems: 1
+            items: {type: number}
+      panel_grids:
+        description: >
+          The values of each axis on the curves over the panel.
+        type: object
+        additionalProperties: false
+        required: [stiffness_ratio, dither_ratio, alpha_per_s, dither_frequency_hz, velocity_threshold_factor, alpha_high_per_s]
+        properties:
+          stiffness_ratio:
+            type: array
+            minItems: 1
+            items: {type: number}
+          dither_ratio:
+            type: array
+            minItems: 1
+            items: {type: number}
+          alpha_per_s:
+            type: array
+            minItems: 1
+            items: {type: number}
+          dither_frequency_hz:
+            type: array
+            minItems: 1
+            items: {type: number}
+          velocity_threshold_factor:
+            type: array
+            minItems: 1
+            items: {type: number}
+          alpha_high_per_s:
+            type: array
+            minItems: 1
+            items: {type: number}
   panel:
     description: >
       The panel of simulated experimenters and devices (sims.panel, analysis.panel; README
