@@ -25,9 +25,14 @@
 #   results/realism/<variant>/tables/claims_paper.csv   the claims under one realism variant (sims.realism)
 #   results/tables/realism.csv, figures/realism.{png,pdf}   claims × realism variants
 #
+#   results/guidelines/m<k>/<setup>_<sweep>.csv  one sweep's rows on member k (sims.guidelines, analysis.sweep)
+#   results/tables/guidelines{,_points}.csv, saw{,_ttests}.csv   the guidelines and PD_saw vs PD
+#   results/figures/guidelines_{maps,curves}.{png,pdf}, saw.{png,pdf}
+#
 # Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone),
 # claims, panel, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
-# each realism knob, six whole runs: not part of all); a smoke run: --configfile workflow/config/smoke.yaml
+# each realism knob, six whole runs: not part of all); guidelines (the paper's future work, issue
+# 18: sweeps and the saw-wave dither; not part of all); a smoke run: --configfile workflow/config/smoke.yaml
 # Every rule has the package code it runs as an input (workflow/rules/common.smk): editing sims/ or
 # analysis/ reruns what depends on it.
 import sys
@@ -36,6 +41,7 @@ from snakemake.utils import min_version, validate
 
 from sims.config import ConfigError, coerce_cli_values
 from sims.config import validate as check_config
+from sims.guidelines import check_guidelines
 from sims.panel import check_panel
 
 min_version("9.0")
@@ -49,6 +55,7 @@ configfile: "workflow/config/default.yaml"
 try:
     check_config(coerce_cli_values(config), workflow=True)
     check_panel(config)
+    check_guidelines(config)
 except ConfigError as error:
     print(f"error: {error}", file=sys.stderr)
     sys.exit(2)
@@ -67,6 +74,7 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/claims.smk"
 include: "workflow/rules/panel.smk"
 include: "workflow/rules/realism.smk"
+include: "workflow/rules/guidelines.smk"
 
 
 PAPER = [
@@ -107,3 +115,14 @@ rule realism:
     input:
         R("tables/realism.csv"),
         figure("realism"),
+
+
+rule guidelines:
+    """The paper's future work (issue 18): the design parameters' maps and curves, the guidelines
+    table, and PD with the encoder-triggered saw-wave dither against PD."""
+    input:
+        R("tables/guidelines.csv"),
+        R("tables/saw.csv"),
+        figure("guidelines_maps"),
+        figure("guidelines_curves"),
+        figure("saw"),

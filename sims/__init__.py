@@ -15,6 +15,7 @@ Layout (one room per job):
   config sections);
 - :mod:`sims.sessions` — one session builder per setup; :mod:`sims.loop` — the closed loop;
 - :mod:`sims.experiment` — a run from config to log; :mod:`sims.identify` — Sec. 2.2–2.3;
+- :mod:`sims.panel` — the panel's members; :mod:`sims.guidelines` — the design parameters' sweeps;
 - :mod:`sims.log`, :mod:`sims.files`, :mod:`sims.config`, :mod:`sims.regime` — logs, atomic
   outputs, configuration and its checks.
 
@@ -22,8 +23,9 @@ Layout (one room per job):
 ``sims.log`` (``read_log``, ``to_frame``, ``LogError``, ``damaged_logs_removed``), ``sims.files``
 (``write_csv``, ``write_text``, ``atomic_path``, ``start_job``), ``sims.compensator`` (the
 algorithms), ``sims.identify.laws_from_json``, ``sims.params.true_friction_laws`` and
-``true_static_levels``, ``sims.experiment.run``, ``sims.config.load``. sims never imports
-analysis.
+``true_static_levels`` and ``plant_params``, ``sims.experiment.run``, ``sims.config.load``,
+``sims.regime.RegimeError``, and the sweeps of ``sims.guidelines`` (``SWEEPS``, ``batch_points``,
+``point_config``). sims never imports analysis.
 """
 
 #: Modules and names of sims that analysis may import (tests/test_architecture.py).
@@ -32,7 +34,9 @@ PUBLIC_FOR_ANALYSIS = {
     "sims.files": {"write_csv", "write_text", "atomic_path", "start_job"},
     "sims.compensator": {"AlgFC", "CompensatorSettings", "FrictionLaw", "PiecewiseLinear"},
     "sims.identify": {"laws_from_json"},
-    "sims.params": {"true_friction_laws", "true_static_levels"},
+    "sims.params": {"true_friction_laws", "true_static_levels", "plant_params"},
     "sims.experiment": {"run"},
     "sims.config": {"load"},
+    "sims.guidelines": {"SWEEPS", "batch_points", "point_config"},
+    "sims.regime": {"RegimeError"},
 }

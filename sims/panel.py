@@ -361,7 +361,10 @@ def run_member(
     config = yaml.safe_load(Path(config_path).read_text())
     root = Path(config["results_dir"])
     cmd = [sys.executable, "-m", "snakemake", "paper_claims", "--cores", str(cores)]
-    cmd += ["--nolock", "--keep-going", "--quiet", "rules", "--configfile", config_path]
+    # --rerun-incomplete: a member whose earlier run was killed (Ctrl-C, a SLURM time limit) left
+    # its half-written sessions marked incomplete; they are simulated again instead of failing.
+    cmd += ["--nolock", "--keep-going", "--rerun-incomplete", "--quiet", "rules"]
+    cmd += ["--configfile", config_path]
     sys.stderr.flush()
     done = subprocess.run(cmd, stdout=sys.stderr, stderr=subprocess.STDOUT, check=False)
     try:

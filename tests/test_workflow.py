@@ -20,6 +20,10 @@ def smoke_work(tmp_path_factory):
     env = copy_project(work)
     done = subprocess.run([*SMOKE, "-q"], cwd=work, env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-3000:]
+    done = subprocess.run(  # the paper's future work (issue 18): not part of all
+        [*SMOKE, "guidelines", "-q"], cwd=work, env=env, capture_output=True, text=True
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
     report = subprocess.run(
         [*SMOKE, "--report", "results-smoke/report.html"],
         cwd=work,
@@ -79,6 +83,59 @@ def test_the_panel_ran_with_its_logs_removed(smoke):
     assert (member / "outcome.json").exists() and (member / "config.yaml").exists()
     assert not (member / "runs").exists()
     assert (smoke / "runs").exists()  # member 0's (the paper-style run's) are kept
+
+
+def test_the_guidelines_ran_on_both_members(smoke):
+    """The smoke guidelines: every batch, table and figure; member 0's saw comparison re-ran PD
+    and got the paper-style run's peaks exactly (the same session, in memory)."""
+    from sims.config import load
+    from sims.guidelines import batch_ids
+
+    config = load("workflow/config/smoke.yaml")
+    for member, setup, sweep in batch_ids(config):
+        rows = pd.read_csv(smoke / "guidelines" / f"m{member}" / f"{setup}_{sweep}.csv")
+        lost = rows.loc[rows["status"] != "ok", "status"]
+        assert lost.str.contains("physical regime|identified").all(), set(lost)
+        assert (rows["member"] == int(member)).all() and (rows["setup"] == setup).all()
+    assert {m for m, _, _ in batch_ids(config)} == {"00", "01"}
+    points = pd.read_csv(smoke / "tables" / "guidelines_points.csv")
+    assert set(points["member"]) == {0, 1}
+    k_rd = points[(points["sweep"] == "map_K_Rd") & (points["setup"] == "A")]
+    assert len(k_rd) == 2 * 2 and set(k_rd["stiffness_ratio"]) == {0.7, 1.1}
+    table = pd.read_csv(smoke / "tables" / "guidelines.csv")
+    assert set(table["verdict"]) <= {"supported", "contradicted", "inconclusive"}
+    assert set(table["setup"]) == {"A", "B"}
+    saw = pd.read_csv(smoke / "tables" / "saw.csv")
+    assert len(saw) == 2 * 3 and set(saw["panel_verdict"]) <= {
+        "holds",
+        "does not hold",
+        "inconclusive",
+    }
+    for name in ("guidelines_maps", "guidelines_curves", "saw"):
+        assert (smoke / "figures" / f"{name}.png").stat().st_size > 10_000
+    for setup in "AB":
+        rows = pd.read_csv(smoke / "guidelines" / "m00" / f"{setup}_saw_sec5.csv")
+        again = rows[rows["case"] == "PD"].reset_index(drop=True)
+        paper = pd.read_csv(smoke / "peaks" / setup / "PD" / "seed0.csv")
+        pd.testing.assert_frame_equal(again[paper.columns], paper, check_dtype=False)
+
+
+def test_dry_run_of_the_guidelines_is_consistent():
+    """The default guidelines: one batch job per batch of sims.guidelines.batch_ids."""
+    from sims.config import load
+    from sims.guidelines import batch_ids
+
+    done = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-n", "guidelines", "--cores", "2", "-q", "rules"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    assert done.returncode == 0, done.stderr[-3000:]
+    counts = dict(re.findall(r"^(\w+)\s+(\d+)$", done.stdout + done.stderr, re.MULTILINE))
+    n = len(batch_ids(load()))
+    assert n > 100 and int(counts.get("guidelines_batch", n)) <= n
+    assert "guidelines_table" in counts or "Nothing to be done" in done.stdout + done.stderr
 
 
 def test_tables_have_the_expected_rows(smoke):
@@ -220,3 +277,15 @@ def test_readme_shows_the_committed_panel():
     members = pd.read_csv(ROOT / "results" / "tables" / "panel_members.csv", keep_default_na=False)
     block = readme.split("<!-- members:start -->")[1].split("<!-- members:end -->")[0].strip()
     assert block == members_markdown(members).strip()
+
+
+def test_readme_shows_the_committed_guidelines():
+    """The README's guidelines and saw tables are results/tables/guidelines.csv's and saw.csv's
+    (analysis.guidelines.guidelines_markdown, saw_markdown)."""
+    from analysis.guidelines import guidelines_markdown, saw_markdown
+
+    readme = (ROOT / "README.md").read_text()
+    for name, render in (("guidelines", guidelines_markdown), ("saw", saw_markdown)):
+        table = pd.read_csv(ROOT / "results" / "tables" / f"{name}.csv")
+        block = readme.split(f"<!-- {name}:start -->")[1].split(f"<!-- {name}:end -->")[0]
+        assert block.strip() == render(table).strip()

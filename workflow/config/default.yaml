@@ -160,3 +160,22 @@ panel:                                   # issue 16: the claims over simulated e
     actuation_delay_ticks: {low: 1, high: 2}                           # issue 15: one tick on every real servo axis; two where the amplifier's bus adds one
     sensor_noise_sd_n: {low: 0.05, high: 0.2, scale: log}              # chosen: half to twice the reference's resolution class
     gravity_model_mass_error: {low: -0.05, high: 0.05}                 # chosen: a CAD or catalogue mass model of a cast arm is good to about 5 %, either way
+
+guidelines:                              # issue 18: the paper's future work (sims.guidelines, analysis.guidelines; README "Guidelines")
+  members: 12                            # issue 18: the curves run on every member of the panel above (the maps on member 0 alone)
+  saw_members: 12                        # issue 18: the saw comparison on every member of the panel (about 1 min of sessions a member)
+  sec5_cycles: 10                        # chosen: a sweep's Sec. 5 sessions are cut from 30 to 10 cycles (20 windows): a third of the cost; the saw comparison keeps 30
+  grids:                                 # member 0's two-parameter maps (K/K_b × R_d, α × R_d) and one-parameter sweeps
+    stiffness_ratio: [0.3, 0.5, 0.7, 0.9, 1.1, 1.3, 1.5]   # issue 18: K/K_b from about 0.3 to 1.5; the paper's 0.71 (A) and 0.71 (B) lie between 0.7 and 0.9
+    dither_ratio: [0.0, 0.1, 0.3, 0.5, 1.0, 1.5]          # chosen: none to 1.5 × the Coulomb level, the paper's 0.3 (B), 0.5 (Sec. 6.2 A) and 1.0 (A) among them
+    alpha_per_s: [0.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0]  # chosen: from C's 0 to 10 × the paper's 20 1/s
+    dither_frequency_hz: [1.0, 2.5, 5.0, 10.0, 15.0, 30.0, 60.0]  # chosen: from the metronome's order (0.667 Hz) to 4 × the paper's 15 Hz; at most 250 Hz (the saw's 2 steps a half period)
+    velocity_threshold_factor: [0.25, 0.5, 1.0, 2.0, 4.0, 8.0]  # chosen: a quarter to 8 × the paper's V_W (0.01 m/s on A, 0.005 rad/s on B)
+    alpha_high_per_s: [50.0, 100.0, 200.0, 500.0, 1000.0, 2000.0]  # chosen: from 2.5 × α_N to 4 × the paper's α_H = 500 1/s
+  panel_grids:                           # the one-parameter curves over the panel: coarser, as the cost is per member
+    stiffness_ratio: [0.3, 0.7, 1.1, 1.5]
+    dither_ratio: [0.0, 0.3, 1.0]
+    alpha_per_s: [0.0, 20.0, 200.0]
+    dither_frequency_hz: [1.0, 15.0, 60.0]
+    velocity_threshold_factor: [0.25, 1.0, 4.0]
+    alpha_high_per_s: [50.0, 500.0, 2000.0]

@@ -11,3 +11,21 @@ figures:
   sec6_movement: 1
 panel:
   members: 2          # member 0 and one drawn member: the panel's whole path, at a smoke run's cost
+guidelines:           # the guidelines' whole path on the two members, two values an axis
+  members: 2
+  saw_members: 2
+  sec5_cycles: 2
+  grids:
+    stiffness_ratio: [0.7, 1.1]
+    dither_ratio: [0.0, 1.0]
+    alpha_per_s: [0.0, 20.0]
+    dither_frequency_hz: [1.0, 15.0]
+    velocity_threshold_factor: [0.25, 1.0]
+    alpha_high_per_s: [50.0, 500.0]
+  panel_grids:
+    stiffness_ratio: [0.7, 1.1]
+    dither_ratio: [0.0, 1.0]
+    alpha_per_s: [0.0, 20.0]
+    dither_frequency_hz: [1.0, 15.0]
+    velocity_threshold_factor: [0.25, 1.0]
+    alpha_high_per_s: [50.0, 500.0]

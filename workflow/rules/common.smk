@@ -24,15 +24,17 @@ def _code(package):
 #: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
 #: analysis stages are downstream of the simulations, so a sims edit reruns them too).
 #: (sims/panel.py draws the panel's members and runs them: a member's values reach its run through
-#: its config, so editing the module does not rerun the sessions.)
-SIMS_CODE = [p for p in _code(sims) if not p.endswith("sims/panel.py")]
+#: its config, so editing the module does not rerun the sessions; sims/guidelines.py defines the
+#: sweeps, an input of their batches only.)
+SIMS_CODE = [p for p in _code(sims) if not p.endswith(("sims/panel.py", "sims/guidelines.py"))]
 ANALYSIS_CODE = _code(analysis)
 #: What a nested whole run (a panel member, a realism variant) executes: the package code but the
-#: panel's own analysis and the figures, which its paper_claims target does not run (editing them
-#: must not rerun every member).
+#: panel's and the guidelines' own analysis and the figures, which its paper_claims target does not
+#: run (editing them must not rerun every member).
+NOT_NESTED = ("analysis/panel.py", "analysis/guidelines.py", "analysis/sweep.py")
 NESTED_CODE = [
     *SIMS_CODE,
-    *(p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith("analysis/panel.py")),
+    *(p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(NOT_NESTED)),
 ]
 
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so

@@ -52,6 +52,9 @@ set-resources:
     mem_mb: 4000
     runtime: 15
     cpus_per_task: 2
+  guidelines_batch:
+    mem_mb: 1500                     # one session at a time, in memory (no log): a Setup B session's 603 MB
+    runtime: 25                      # the longest batch, Setup B's 42-point α × R_d map of 10-cycle sessions: 421 s on 2 busy cores (README, Guidelines)
 
 # Short jobs go to the scheduler together, not one two-second job each: a group's connected jobs
 # run as one SLURM job, and group-components packs that many unconnected ones into it.
@@ -78,6 +81,10 @@ groups:
   claims: panel
   panel_verdicts_figure: panel
   panel_correlation_figure: panel
+  guidelines_table: panel
+  guidelines_maps_figure: figures
+  guidelines_curves_figure: figures
+  saw_figure: figures
 group-components:
   short: 20                          # every identification, ramp and member config of a run in one job
   analysis: 20

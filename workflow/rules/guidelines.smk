@@ -1,0 +1,102 @@
+# The paper's future work (issue 18, sims.guidelines, analysis.sweep, analysis.guidelines):
+# `snakemake guidelines`. A batch is one sweep of the compensator's design parameters (or the
+# saw-wave comparison) on one setup and one member of the panel, its sessions run in memory and
+# reduced to rows (no logs); then the points' summary, the guidelines table, the saw comparison and
+# their figures. Member 0 is the configuration itself; member k ≥ 1 runs on its panel config and
+# the friction its own run identified, so its batches wait for its panel run.
+
+from sims.guidelines import batch_ids
+
+GUIDELINE_BATCHES = batch_ids(config)
+#: What a batch runs: the sessions' code, the sweeps' definitions and the reduction to rows (not
+#: the tables read from them: editing those reruns no session).
+BATCH_CODE = [
+    *NESTED_CODE,
+    str(Path(sims.__file__).parent / "guidelines.py"),
+    str(Path(analysis.__file__).parent / "sweep.py"),
+]
+
+
+def batch_member_inputs(wildcards):
+    """Member 0: the identified friction of this run; member k: its panel run (its config and the
+    friction it identified)."""
+    if int(wildcards.member) == 0:
+        return [R(f"identified/{wildcards.setup}.json")]
+    return [R(f"panel/m{wildcards.member}/outcome.json"), R(f"panel/m{wildcards.member}/config.yaml")]
+
+
+rule guidelines_batch:
+    """One sweep on one setup and member: every point's session, reduced to rows (analysis.sweep)."""
+    input:
+        member=batch_member_inputs,
+        code=BATCH_CODE,
+    output:
+        R("guidelines/m{member}/{setup}_{sweep}.csv"),
+    log:
+        R("guidelines/m{member}/{setup}_{sweep}.log"),
+    params:
+        # member 0: this config's sections that a session and its reduction read; member k: none
+        # (its panel config.yaml); the sweeps' own settings from this config either way
+        config=lambda w: {k: config[k] for k in SIM_KEYS} if int(w.member) == 0 else None,
+        guidelines=config["guidelines"],
+        root=RESULTS,
+    wildcard_constraints:
+        member=r"\d+",
+        setup="[AB]",
+    script:
+        "../scripts/guidelines_batch.py"
+
+
+rule guidelines_table:
+    """The points' summary, the paper's rules of thumb tested over the panel, and PD_saw against
+    PD (analysis.guidelines)."""
+    input:
+        batches=[R(f"guidelines/m{m}/{s}_{w}.csv") for m, s, w in GUIDELINE_BATCHES],
+        code=ANALYSIS_CODE,
+    output:
+        points=R("tables/guidelines_points.csv"),
+        guidelines=R("tables/guidelines.csv"),
+        saw=R("tables/saw.csv"),
+        saw_ttests=R("tables/saw_ttests.csv"),
+    log:
+        R("tables/guidelines.log"),
+    params:
+        config={k: config[k] for k in SIM_KEYS},
+    script:
+        "../scripts/guidelines_table.py"
+
+
+rule guidelines_maps_figure:
+    """Member 0's two-parameter maps: K/K_b × R_d and α × R_d (analysis.figures.guidelines)."""
+    input:
+        points=R("tables/guidelines_points.csv"),
+        code=ANALYSIS_CODE,
+    output:
+        png=report(R("figures/guidelines_maps.png"), caption="../report/guidelines.rst", category="Guidelines"),
+        pdf=R("figures/guidelines_maps.pdf"),
+    log:
+        R("figures/guidelines_maps.log"),
+    params:
+        config={k: config[k] for k in SIM_KEYS},
+    script:
+        "../scripts/guidelines_figure.py"
+
+
+use rule guidelines_maps_figure as guidelines_curves_figure with:
+    output:
+        png=report(R("figures/guidelines_curves.png"), caption="../report/guidelines.rst", category="Guidelines"),
+        pdf=R("figures/guidelines_curves.pdf"),
+    log:
+        R("figures/guidelines_curves.log"),
+
+
+use rule guidelines_maps_figure as saw_figure with:
+    input:
+        points=R("tables/guidelines_points.csv"),
+        saw=R("tables/saw.csv"),
+        code=ANALYSIS_CODE,
+    output:
+        png=report(R("figures/saw.png"), caption="../report/guidelines.rst", category="Guidelines"),
+        pdf=R("figures/saw.pdf"),
+    log:
+        R("figures/saw.log"),

@@ -1,0 +1,29 @@
+"""Snakemake script of rule guidelines_batch."""
+
+import sys
+from pathlib import Path
+
+import yaml
+
+from analysis.sweep import batch_table
+from sims.files import start_job, write_csv
+
+start_job(snakemake.log[0])
+w = snakemake.wildcards
+member = int(w.member)
+if member == 0:
+    config = dict(snakemake.params.config)
+    friction = Path(snakemake.input.member[0])
+else:
+    config = yaml.safe_load(Path(snakemake.input.member[1]).read_text())
+    friction = Path(snakemake.params.root) / f"panel/m{w.member}/identified/{w.setup}.json"
+config["guidelines"] = snakemake.params.guidelines
+rows = batch_table(
+    config,
+    member,
+    w.setup,
+    w.sweep,
+    str(friction) if friction.is_file() else None,
+    lambda line: print(line, file=sys.stderr, flush=True),
+)
+write_csv(rows, snakemake.output[0], index=False)
