@@ -225,6 +225,7 @@ def _saw_rows(pd_means, saw_means, lost=()):
                             "peak_force_n": mean + 0.1 * (w % 3),
                             "hold_travel_m": mean * 1e-4,
                             "time_to_rest_s": 1.0,
+                            "time_to_rest_ee_s": 1.0,
                             "static_switches_per_s": 1.0,
                             "dither_oscillation_counts": 1.0,
                         }

@@ -21,7 +21,11 @@ def smoke_work(tmp_path_factory):
     done = subprocess.run([*SMOKE, "-q"], cwd=work, env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-3000:]
     done = subprocess.run(  # the paper's future work (issue 18): not part of all
-        [*SMOKE, "guidelines", "-q"], cwd=work, env=env, capture_output=True, text=True
+        [*SMOKE[:3], "guidelines", *SMOKE[3:], "-q"],  # (--configfile takes every word after it)
+        cwd=work,
+        env=env,
+        capture_output=True,
+        text=True,
     )
     assert done.returncode == 0, done.stderr[-3000:]
     report = subprocess.run(
