@@ -92,10 +92,15 @@ def test_the_panel_ran_with_its_logs_removed(smoke):
 def test_the_guidelines_ran_on_both_members(smoke):
     """The smoke guidelines: every batch, table and figure; member 0's saw comparison re-ran PD
     and got the paper-style run's peaks exactly (the same session, in memory)."""
+    import yaml
+
     from sims.config import load
     from sims.guidelines import batch_ids
 
-    config = load("workflow/config/smoke.yaml")
+    config = load()  # the default, with the smoke run's guidelines and panel
+    smoke_config = yaml.safe_load((ROOT / "workflow" / "config" / "smoke.yaml").read_text())
+    config["guidelines"] = smoke_config["guidelines"]
+    config["panel"]["members"] = smoke_config["panel"]["members"]
     for member, setup, sweep in batch_ids(config):
         rows = pd.read_csv(smoke / "guidelines" / f"m{member}" / f"{setup}_{sweep}.csv")
         lost = rows.loc[rows["status"] != "ok", "status"]
@@ -107,7 +112,8 @@ def test_the_guidelines_ran_on_both_members(smoke):
     k_rd = points[(points["sweep"] == "map_K_Rd") & (points["setup"] == "A")]
     assert len(k_rd) == 2 * 2 and set(k_rd["stiffness_ratio"]) == {0.7, 1.1}
     table = pd.read_csv(smoke / "tables" / "guidelines.csv")
-    assert set(table["verdict"]) <= {"supported", "contradicted", "inconclusive"}
+    verdicts = set(table["verdict"].str.split(" (", regex=False).str[0])
+    assert verdicts <= {"supported", "contradicted", "inconclusive", "differs", "no difference"}
     assert set(table["setup"]) == {"A", "B"}
     saw = pd.read_csv(smoke / "tables" / "saw.csv")
     assert len(saw) == 2 * 3 and set(saw["panel_verdict"]) <= {
