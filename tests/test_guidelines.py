@@ -12,6 +12,7 @@ from analysis.guidelines import guidelines_table, point_summary, saw_claims
 from analysis.sweep import dither_oscillation_counts, static_switches_per_s
 from sims.config import ConfigError, load
 from sims.guidelines import (
+    DESIGN,
     SWEEPS,
     batch_ids,
     batch_points,
@@ -184,14 +185,7 @@ def test_a_few_counts_is_read_as_one_to_five():
     assert row["to"] == 0.3 and row["mean_to"] == pytest.approx(4.5)
 
 
-SWEEP_AXES = (
-    "stiffness_ratio",
-    "alpha_per_s",
-    "dither_ratio",
-    "dither_frequency_hz",
-    "velocity_threshold_factor",
-    "alpha_high_per_s",
-)
+SWEEP_AXES = tuple(DESIGN)  # every design parameter's name
 
 
 def _saw_rows(pd_means, saw_means, lost=()):
