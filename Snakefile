@@ -15,23 +15,30 @@
 #   results/figures/figNN.{png,pdf}              one figure per target (fig03, fig04, fig06, ...)
 #   results/tables/claims_paper.{csv,md}, claims_quantities.csv   the claims checked paper-style on
 #                                                this run (analysis.claims), and what each measured
-#   results/panel/m<k>/                          panel member k's whole run (its logs removed):
-#                                                config.yaml, outcome.json, tables/, identified/ (sims.panel)
+#   results/panel/m<k>/                          panel member k's configuration (sims.studies): the same
+#                                                paths as above below it (runs/ temporary), config.yaml,
+#                                                and outcome.json (committed: its verdicts and inequalities)
 #   results/tables/panel_{members,verdicts,claims,correlation}.csv   the panel (analysis.panel)
 #   results/figures/panel_{verdicts,correlation}.{png,pdf}
 #   results/claims.{csv,md}                      the claims: paper-style and over the panel
 #   results/report.html                          snakemake --report results/report.html
 #
-#   results/realism/<variant>/tables/claims_paper.csv   the claims under one realism variant (sims.realism)
+#   results/realism/<variant>/                   a realism variant's configuration (sims.studies), as a
+#                                                member's; its tables/claims_paper.csv committed
 #   results/tables/realism.csv, figures/realism.{png,pdf}   claims × realism variants
 #
 #   results/guidelines/m<k>/<setup>_<sweep>.csv  one sweep's rows on member k (sims.guidelines, analysis.sweep)
 #   results/tables/guidelines{,_points}.csv, saw{,_ttests}.csv   the guidelines and PD_saw vs PD
 #   results/figures/guidelines_{maps,curves}.{png,pdf}, saw.{png,pdf}
 #
+# Studies (sims.studies): a panel member or realism variant is a configuration derived from this
+# config, and the rules below run it as they run the reference one: their outputs take the
+# configuration's results root as the wildcard {root} (workflow/rules/common.smk), so every
+# member's sessions are simulate jobs of this one DAG (no nested Snakemake).
+#
 # Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone),
 # claims, panel, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
-# each realism knob, six whole runs: not part of all); guidelines (the paper's future work, issue
+# each realism knob, five more configurations: not part of all); guidelines (the paper's future work, issue
 # 18: sweeps and the saw-wave dither; not part of all); a smoke run: --configfile workflow/config/smoke.yaml
 # Every rule has the package code it runs as an input (workflow/rules/common.smk): editing sims/ or
 # analysis/ reruns what depends on it.
@@ -39,10 +46,8 @@ import sys
 
 from snakemake.utils import min_version, validate
 
-from sims.config import ConfigError, coerce_cli_values
-from sims.config import validate as check_config
-from sims.guidelines import check_guidelines
-from sims.panel import check_panel
+from sims.config import ConfigError
+from sims.studies import check_workflow_config
 
 min_version("9.0")
 
@@ -53,9 +58,7 @@ configfile: "workflow/config/default.yaml"
 # A bad config is refused here, before any job, in one line naming the key (sims.config), and so
 # is a panel whose ranges are bad or whose members the simulation cannot run (sims.panel).
 try:
-    check_config(coerce_cli_values(config), workflow=True)
-    check_panel(config)
-    check_guidelines(config)
+    check_workflow_config(config)
 except ConfigError as error:
     print(f"error: {error}", file=sys.stderr)
     sys.exit(2)

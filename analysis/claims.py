@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -36,13 +37,16 @@ from analysis.rules import (
 
 __all__ = [
     "CLAIMS",
+    "LOST",
     "RULE_TEXT",
     "Claim",
     "Outcome",
     "Quantity",
     "Spec",
     "case_comparisons",
+    "claim_setup",
     "evaluate",
+    "lost_setups",
     "make_claims",
     "measure",
     "quantities_frame",
@@ -52,6 +56,10 @@ __all__ = [
 ]
 
 Tables = Mapping[str, pd.DataFrame]
+
+#: The verdict of a claim whose setup lost the device in this run (a study's configuration only:
+#: a session left the physical regime, :mod:`sims.regime`).
+LOST = "lost"
 
 #: The directions of each setup's Sec. 5 experiment.
 DIRECTIONS = {"A": ("+x", "-x"), "B": ("+x", "+y", "-x", "-y")}
@@ -563,8 +571,35 @@ CLAIMS: tuple[Spec, ...] = (
 )
 
 
+def claim_setup(spec: Spec) -> str:
+    """The setup a claim is about (``A``, ``B``), or ``""`` (S4.1: a synthetic test)."""
+    return spec.claim[6] if spec.claim.startswith("Setup ") else ""
+
+
+def lost_setups(logs: Sequence[str]) -> dict[str, str]:
+    """The setups that lost the device in these session logs: setup → what was lost (each lost
+    session's path and message, ``; ``-joined), from the ``lost`` entry of their ``/config``
+    (:func:`sims.experiment.run_to_file` with ``record_loss``)."""
+    from sims.log import read_log
+
+    lost: dict[str, list[str]] = {}
+    for path in logs:
+        config, _ = read_log(path, [])
+        if config.get("lost"):
+            name = "/".join(Path(path).with_suffix("").parts[-5:])
+            lost.setdefault(config["setup"], []).append(f"{name}: {config['lost']}")
+    return {setup: "; ".join(reasons) for setup, reasons in sorted(lost.items())}
+
+
+def _lost_claim(spec: Spec, reason: str) -> Claim:
+    return Claim(spec.id, spec.section, spec.claim, spec.rule, "", LOST, "no t-test", "", reason)
+
+
 def measure(
-    tables: Tables, config: Mapping, specs: Sequence[Spec] = CLAIMS
+    tables: Tables,
+    config: Mapping,
+    specs: Sequence[Spec] = CLAIMS,
+    lost: Mapping[str, str] | None = None,
 ) -> list[tuple[Claim, tuple[Quantity, ...]]]:
     """Check every claim of ``specs`` from the workflow's tables: each claim's row with the
     inequalities it measured (none where its data are missing).
@@ -573,10 +608,15 @@ def measure(
     ``A_sec6_metrics``, ``B_sec6_metrics``, ``identified`` (identified_vs_true), ``A_ramp``,
     ``B_ramp``, ``identified_pairs`` (both setups' pairs) and ``reversal``
     (:func:`reversal_table`). A claim whose data are missing comes out ``not evaluated`` with
-    the reason in its ``why``.
+    the reason in its ``why``; a claim whose setup is in ``lost`` (setup → what was lost,
+    :func:`lost_setups`) comes out :data:`LOST` with no quantities, its tables unread.
     """
     out_rows = []
+    lost = lost or {}
     for spec in specs:
+        if claim_setup(spec) in lost:
+            out_rows.append((_lost_claim(spec, f"lost the device: {lost[claim_setup(spec)]}"), ()))
+            continue
         try:
             out = spec.check(tables, config, spec)
         except MissingData as exc:
@@ -713,16 +753,19 @@ def make_claims(
     csv_out: str,
     md_out: str,
     quantities_out: str | None = None,
+    lost: Mapping[str, str] | None = None,
 ) -> None:
     """Read the workflow's tables (and the C runs' logs), check every claim, write CSV and
     Markdown (and the measured inequalities, :func:`quantities_frame`, to ``quantities_out``).
     ``inputs`` maps the names of :func:`evaluate`'s tables to CSV paths, plus ``A_pairs``,
-    ``B_pairs`` and ``log_A``, ``log_B`` (the C sessions' MCAP logs)."""
+    ``B_pairs`` and ``log_A``, ``log_B`` (the C sessions' MCAP logs); ``lost``: the setups that
+    lost the device (:func:`measure`), whose C logs are not read."""
+    lost = lost or {}
     names = ("A_peaks", "B_peaks", "A_sec6_metrics", "B_sec6_metrics", "identified")
     tables = {k: pd.read_csv(inputs[k]) for k in (*names, "A_ramp", "B_ramp")}
     pairs = [pd.read_csv(inputs[f"{s}_pairs"]).assign(setup=s) for s in ("A", "B")]
     tables["identified_pairs"] = pd.concat(pairs, ignore_index=True)
-    logs = {s: inputs[f"log_{s}"] for s in ("A", "B") if inputs.get(f"log_{s}")}
+    logs = {s: inputs[f"log_{s}"] for s in ("A", "B") if inputs.get(f"log_{s}") and s not in lost}
     tables["reversal"] = (
         reversal_table(logs, window_s)
         if logs
@@ -730,7 +773,7 @@ def make_claims(
     )
     from sims.files import write_csv, write_text
 
-    measured = measure(tables, config)
+    measured = measure(tables, config, CLAIMS, lost)
     claims = [c for c, _ in measured]
     rows = pd.DataFrame([c.__dict__ for c in claims])
     write_csv(rows, csv_out, index=False)

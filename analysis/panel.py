@@ -37,7 +37,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from analysis.claims import CLAIMS, Spec
+from analysis.claims import CLAIMS, LOST, Spec
 from analysis.rules import HOLDS, NOT_EVALUATED, Comparison, lower
 
 __all__ = [
@@ -58,8 +58,6 @@ __all__ = [
     "wilson_interval",
 ]
 
-#: The verdict recorded for every claim of a member that lost the device.
-LOST = "lost"
 #: The significance level of the correlation column (exploratory, uncorrected).
 P_CORRELATION = 0.05
 
@@ -131,19 +129,21 @@ def panel_claims(
 ) -> pd.DataFrame:
     """The panel's row for every claim (module's rules).
 
-    ``verdicts``: member, id, verdict (``lost`` for a member that lost the device);
+    ``verdicts``: member, id, verdict (``lost`` where the member's experimenter lost the device
+    of the claim's setup: that member is left out of that claim alone);
     ``quantities``: member plus :func:`analysis.claims.quantities_frame`'s columns;
     ``members``: member, status. Columns: id, n_members, n_lost, n_holds, share, ci_low, ci_high,
     panel_verdict, panel_wilcoxon (the verdict from the signed-rank p instead), deciding
     (the inequality whose paired p decides: the least significant in the claimed way, or one
     significantly the other way), p_paired_t, p_wilcoxon.
     """
-    complete = set(members.loc[members["status"] == "complete", "member"])
-    n_lost = int((members["status"] != "complete").sum())
     rows = []
     for claim_id in verdicts["id"].drop_duplicates():
         spec = _spec(claim_id)
-        v = verdicts[(verdicts["id"] == claim_id) & verdicts["member"].isin(complete)]
+        of_claim = verdicts[verdicts["id"] == claim_id]
+        complete = set(of_claim.loc[of_claim["verdict"] != LOST, "member"])
+        n_lost = int((of_claim["verdict"] == LOST).sum())
+        v = of_claim[of_claim["member"].isin(complete)]
         n, k = len(v), int((v["verdict"] == HOLDS).sum())
         low, high = wilson_interval(k, n)
         q = quantities[(quantities["id"] == claim_id) & quantities["member"].isin(complete)]
@@ -204,7 +204,7 @@ def correlations(
     ``can_act`` (False where the parameter belongs to the other setup: ``devices`` maps a
     parameter to its setup, :attr:`sims.panel.Parameter.device`)."""
     devices = devices or {}
-    complete = members[members["status"] == "complete"]
+    complete = members[members["status"] != LOST]  # a member's lost claims have no margins
     params = [c for c in members.columns if c not in ("member", "seed", "status", "lost")]
     m = margins(quantities)
     rows = []
@@ -319,13 +319,14 @@ def panel_markdown(table: pd.DataFrame, rule_text: str) -> str:
 
 
 def read_outcomes(outcomes: Sequence[Mapping]) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """The members' verdicts (member, id, verdict; every claim ``lost`` for a member that lost
-    the device) and inequalities (member plus :func:`analysis.claims.quantities_frame`'s
-    columns), from their outcomes (:func:`sims.panel.run_member`)."""
+    """The members' verdicts (member, id, verdict; ``lost`` for the claims of a setup whose
+    experimenter lost the device, every claim for an outcome without verdicts) and inequalities
+    (member plus :func:`analysis.claims.quantities_frame`'s columns), from their outcomes
+    (:func:`sims.panel.outcome_from_tables`)."""
     columns = ["id", "where", "low", "high", "low_value", "high_value"]
     verdicts, quantities = [], []
     for o in outcomes:
-        if o["status"] == "complete":
+        if o["verdicts"]:
             v = pd.DataFrame(o["verdicts"], columns=["id", "verdict"])
             q = pd.DataFrame(o["quantities"], columns=columns)
         else:
@@ -341,7 +342,8 @@ def read_outcomes(outcomes: Sequence[Mapping]) -> tuple[pd.DataFrame, pd.DataFra
 
 def members_table(members: pd.DataFrame, outcomes: Sequence[Mapping]) -> pd.DataFrame:
     """The members' parameter table (:func:`sims.panel.members_frame`) with each member's
-    status (``complete`` or ``lost``) and what it lost (the sessions that left the regime)."""
+    status (``complete``, or ``lost`` and the setups it lost) and what it lost (the sessions that
+    left the regime)."""
     status = {o["member"]: o["status"] for o in outcomes}
     lost = {o["member"]: "; ".join(o["lost"]) for o in outcomes}
     out = members.copy()

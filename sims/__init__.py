@@ -15,7 +15,9 @@ Layout (one room per job):
   config sections);
 - :mod:`sims.sessions` — one session builder per setup; :mod:`sims.loop` — the closed loop;
 - :mod:`sims.experiment` — a run from config to log; :mod:`sims.identify` — Sec. 2.2–2.3;
-- :mod:`sims.panel` — the panel's members; :mod:`sims.guidelines` — the design parameters' sweeps;
+- :mod:`sims.panel` — the panel's members; :mod:`sims.studies` — the studies' configurations (the
+  panel's members, the realism variants) that the workflow runs as wildcards of its own rules;
+  :mod:`sims.guidelines` — the design parameters' sweeps;
 - :mod:`sims.log`, :mod:`sims.files`, :mod:`sims.config`, :mod:`sims.regime` — logs, atomic
   outputs, configuration and its checks.
 

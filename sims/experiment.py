@@ -108,6 +108,20 @@ def _read_friction(path: str | Path, setup: str) -> tuple[FrictionLaw, ...]:
     return laws
 
 
+def _regime_loss(setup: str, topics: dict, config: Mapping, record_loss: bool) -> str | None:
+    """Why the finished session left the physical regime (None if it did not): raised unless
+    ``record_loss``."""
+    from sims.regime import RegimeError, check_session
+
+    try:
+        check_session(setup, topics, config["control_period_s"])
+    except RegimeError as e:
+        if not record_loss:
+            raise
+        return str(e)
+    return None
+
+
 def run(
     setup: str,
     case: str,
@@ -117,10 +131,12 @@ def run(
     experiment: str = "sec5",
     friction_file: str | Path | None = None,
     friction_laws: tuple[FrictionLaw, ...] | None = None,
+    record_loss: bool = False,
 ) -> RunLog:
     """Run one session; the arguments and config are checked first, so that bad input fails
     before any physics, and the finished session is checked for having stayed in the physical
-    regime (:mod:`sims.regime`).
+    regime (:mod:`sims.regime`): it raises if not, or with ``record_loss`` returns the log with
+    the reason under its message's ``lost`` key.
 
     ``friction_file`` is the identified friction (sims.identify) for friction_source = identified;
     ``friction_laws`` the same laws already in memory (the file is then only recorded). The file is
@@ -148,9 +164,7 @@ def run(
         topics = closed_loop(session, config["control_period_s"], progress)
     finally:
         session.close()
-    from sims.regime import check_session
-
-    check_session(setup, topics, config["control_period_s"])
+    lost = _regime_loss(setup, topics, config, record_loss)
     message = {
         "setup": setup,
         "experiment": experiment,
@@ -161,6 +175,8 @@ def run(
         "source_sha256": source_hash(),
         "config": dict(config),
     }
+    if lost is not None:
+        message["lost"] = lost
     return RunLog(message, session.plan.time_s, topics)
 
 
@@ -174,8 +190,15 @@ def run_to_file(
     experiment: str = "sec5",
     friction_file: str | Path | None = None,
     friction_laws: tuple[FrictionLaw, ...] | None = None,
+    record_loss: bool = False,
 ) -> RunLog:
-    """Run one session and write its MCAP log to ``out`` (atomically; ``out`` is checked first)."""
+    """Run one session and write its MCAP log to ``out`` (atomically; ``out`` is checked first).
+
+    With ``record_loss`` (a study's configuration: the experimenter may lose the device), a
+    session that left the physical regime is written whole all the same, its ``/config`` saying
+    why under ``lost`` (what :func:`analysis.claims.lost_setups` reads), instead of raising
+    :class:`sims.regime.RegimeError`.
+    """
     from sims.files import check_output_path
 
     check_output_path(out)
@@ -186,7 +209,17 @@ def run_to_file(
         total = session_s(config, setup, experiment)
         progress = Progress(f"{setup}/{experiment}/{case}/seed{seed}", total)
     try:
-        log = run(setup, case, seed, config, progress, experiment, friction_file, friction_laws)
+        log = run(
+            setup,
+            case,
+            seed,
+            config,
+            progress,
+            experiment,
+            friction_file,
+            friction_laws,
+            record_loss,
+        )
     finally:
         if progress is not None:
             progress.done()

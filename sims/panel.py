@@ -28,12 +28,8 @@ import copy
 import functools
 import json
 import math
-import shutil
-import subprocess
-import sys
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 
 import numpy as np
 from scipy.stats import qmc
@@ -49,7 +45,6 @@ __all__ = [
     "member_seed",
     "members_frame",
     "outcome_from_tables",
-    "run_member",
     "write_outcome",
 ]
 
@@ -313,76 +308,26 @@ def members_frame(members: Sequence[Mapping[str, float]]):
     return frame
 
 
-#: What a job's log says when the member's experimenter lost the device: a session left the
-#: physical regime (:mod:`sims.regime`), or a joint could not be identified (:mod:`sims.identify`).
-LOST_MARKS = ("left the physical regime", "could not be identified")
-
-
 def outcome_from_tables(member: int, claims_csv: str, quantities_csv: str) -> dict:
-    """A complete member's outcome: its verdicts (id, verdict) and measured inequalities, read
-    from its paper-style claims tables."""
+    """A member's outcome: its verdicts (id, verdict) and measured inequalities, read from its
+    paper-style claims tables. ``status``: ``complete``, or ``lost A`` / ``lost B`` / ``lost A B``
+    where the claims of a setup were lost (a session left the physical regime, the claims' verdict
+    ``lost``); ``lost`` lists what was lost, a setup's sessions in one entry (those claims'
+    ``why``)."""
     import pandas as pd
 
-    verdicts = pd.read_csv(claims_csv, keep_default_na=False)[["id", "verdict"]]
+    claims = pd.read_csv(claims_csv, keep_default_na=False)
     quantities = pd.read_csv(quantities_csv, keep_default_na=False)
+    lost_rows = claims[claims["verdict"] == "lost"]
+    setups = sorted({c[6] for c in lost_rows["claim"] if c.startswith("Setup ")})
+    reasons = list(dict.fromkeys(w.removeprefix("lost the device: ") for w in lost_rows["why"]))
     return {
         "member": member,
-        "status": "complete",
-        "lost": [],
-        "verdicts": verdicts.to_dict("records"),
+        "status": "lost " + " ".join(setups) if setups else "complete",
+        "lost": reasons,
+        "verdicts": claims[["id", "verdict"]].to_dict("records"),
         "quantities": quantities.to_dict("records"),
     }
-
-
-def _lost_sessions(root: Path) -> list[str]:
-    lost = []
-    for log in sorted(root.rglob("*.log")):
-        for line in log.read_text(errors="replace").splitlines():
-            if any(mark in line for mark in LOST_MARKS):
-                lost.append(f"{log.relative_to(root).with_suffix('')}: {line.strip()}")
-                break
-    return lost
-
-
-def run_member(
-    member: int, config_path: str, cores: int, log_path: str, keep_logs: bool = False
-) -> dict:
-    """Run one member's paper-style reproduction (a nested ``snakemake paper_claims`` on its
-    config, every job tried: ``--keep-going``; its output to this process's stderr, the job's log
-    ``log_path``) and return its outcome.
-
-    ``complete``: its verdicts and inequalities (:func:`outcome_from_tables`). ``lost``: a session
-    left the physical regime (the experimenter lost the device); the sessions and the messages are
-    listed and the member counts as lost, not as an error. Any other failure raises, naming the
-    log. The member's session logs are removed afterwards unless ``keep_logs``.
-    """
-    import yaml
-
-    config = yaml.safe_load(Path(config_path).read_text())
-    root = Path(config["results_dir"])
-    cmd = [sys.executable, "-m", "snakemake", "paper_claims", "--cores", str(cores)]
-    # --rerun-incomplete: a member whose earlier run was killed (Ctrl-C, a SLURM time limit) left
-    # its half-written sessions marked incomplete; they are simulated again instead of failing.
-    cmd += ["--nolock", "--keep-going", "--rerun-incomplete", "--quiet", "rules"]
-    cmd += ["--configfile", config_path]
-    sys.stderr.flush()
-    done = subprocess.run(cmd, stdout=sys.stderr, stderr=subprocess.STDOUT, check=False)
-    try:
-        if done.returncode == 0:
-            tables = root / "tables"
-            return outcome_from_tables(
-                member, str(tables / "claims_paper.csv"), str(tables / "claims_quantities.csv")
-            )
-        lost = _lost_sessions(root)
-        if not lost:
-            raise RuntimeError(
-                f"panel member {member}: its run failed (exit {done.returncode}) without a "
-                f"session leaving the physical regime; see {log_path}"
-            )
-        return {"member": member, "status": "lost", "lost": lost, "verdicts": [], "quantities": []}
-    finally:
-        if not keep_logs:
-            shutil.rmtree(root / "runs", ignore_errors=True)
 
 
 def write_outcome(outcome: Mapping, path: str) -> None:

@@ -140,3 +140,22 @@ def test_every_logged_field_is_named_once_in_the_loop():
     expected = [(t, f) for t, (_, fields) in TOPICS.items() if t != "/hand" for f, _ in fields]
     assert sorted(LOGGED.values()) == sorted(expected)
     assert len(set(LOGGED.values())) == len(LOGGED)
+
+
+def test_nothing_but_the_benchmarks_starts_snakemake():
+    """One workflow (issue 24): no module, script or rule starts a nested Snakemake; the studies'
+    configurations are wildcards of the paper's rules. sims.bench times the workflow as a user
+    runs it, and is the one exception."""
+    offenders = []
+    files = {**_sources("sims", "analysis"), **_sources("workflow/scripts")}
+    for m, path in files.items():
+        if m == "sims.bench":
+            continue
+        for node in ast.walk(ast.parse(path.read_text())):
+            if isinstance(node, ast.Constant) and node.value == "snakemake":
+                offenders.append(f"{m}: line {node.lineno}")
+    for rules in sorted((ROOT / "workflow" / "rules").glob("*.smk")):
+        for i, line in enumerate(rules.read_text().splitlines(), 1):
+            if "snakemake " in line and ("shell" in line or line.strip().startswith('"')):
+                offenders.append(f"{rules.name}: line {i}")
+    assert offenders == []

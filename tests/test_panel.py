@@ -1,10 +1,9 @@
-"""The panel (issue 16): members' draws and configs, the member runner's outcomes, and the panel's
-statistics on data whose answer is known."""
+"""The panel (issue 16): members' draws and configs, their outcomes (a lost setup among them), and
+the panel's statistics on data whose answer is known."""
 
 import copy
 import json
 import math
-import subprocess
 
 import numpy as np
 import pandas as pd
@@ -149,47 +148,56 @@ def test_a_bad_panel_is_refused_naming_the_key(config, change, named):
 # -- the member runner --------------------------------------------------------------------------
 
 
-def _member_config(tmp_path, config):
-    cfg = P.member_config({**config, "results_dir": str(tmp_path)}, 1, P.draw_members(config)[1])
-    path = tmp_path / "config.yaml"
-    import yaml
-
-    path.write_text(yaml.safe_dump(cfg))
-    return str(path), tmp_path / "panel" / "m01"
-
-
-def _fake_run(root, returncode, log_line):
-    def run(cmd, stdout, stderr, check):
-        log = root / "runs" / "B" / "sec5" / "P" / "seed1.log"
-        log.parent.mkdir(parents=True)
-        log.write_text(log_line + "\n")
-        (root / "runs" / "B" / "sec5" / "P" / "seed1.mcap").write_bytes(b"x" * 10)
-        assert "paper_claims" in cmd and "--keep-going" in cmd
-        return subprocess.CompletedProcess(cmd, returncode)
-
-    return run
-
-
-def test_a_member_whose_session_leaves_the_regime_is_lost_not_an_error(
+def test_a_session_that_leaves_the_regime_is_written_with_its_loss_when_asked(
     tmp_path, config, monkeypatch
 ):
-    path, root = _member_config(tmp_path, config)
-    line = "error: the Setup B session left the physical regime at t = 3.2 s: motor velocity 100"
-    monkeypatch.setattr(P.subprocess, "run", _fake_run(root, 1, line))
-    outcome = P.run_member(1, path, 2, str(tmp_path / "run.log"))
-    assert outcome["status"] == "lost" and outcome["verdicts"] == []
-    assert outcome["lost"] == [f"runs/B/sec5/P/seed1: {line}"]
-    assert not (root / "runs").exists()  # the logs are removed all the same
+    """A study's session (record_loss) that leaves the physical regime is logged whole with the
+    reason in its /config; the reference's raises. (check_session is made to refuse a short
+    session, so the test runs in a second.)"""
+    import sims.regime
+    from analysis.claims import lost_setups
+    from sims.experiment import run_to_file
+    from sims.regime import RegimeError
+
+    short = copy.deepcopy(config)
+    short["experiment"]["n_cycles"] = 1
+
+    def refuse(setup, topics, period):
+        raise RegimeError(f"the Setup {setup} session left the physical regime (test)")
+
+    monkeypatch.setattr(sims.regime, "check_session", refuse)
+    with pytest.raises(RegimeError):
+        run_to_file("A", "NC", 1, short, tmp_path / "ref.mcap", False)
+    assert not list(tmp_path.iterdir())  # nothing half-written
+    out = tmp_path / "runs" / "A" / "sec5" / "NC" / "seed1.mcap"
+    out.parent.mkdir(parents=True)
+    run_to_file("A", "NC", 1, short, out, False, record_loss=True)
+    reason = "runs/A/sec5/NC/seed1: the Setup A session left the physical regime (test)"
+    assert lost_setups([str(out)]) == {"A": reason}
 
 
-def test_a_member_run_that_fails_otherwise_is_an_error_naming_its_log(
-    tmp_path, config, monkeypatch
-):
-    path, root = _member_config(tmp_path, config)
-    monkeypatch.setattr(P.subprocess, "run", _fake_run(root, 1, "Traceback: KeyError 'x'"))
-    with pytest.raises(RuntimeError, match=r"run\.log"):
-        P.run_member(1, path, 2, str(tmp_path / "run.log"), keep_logs=True)
-    assert (root / "runs").exists()  # kept when asked
+def test_a_lost_setup_loses_its_own_claims_only(tmp_path):
+    """The claims of the setup that lost the device are lost; the other setup's are measured
+    (here: not evaluated, as no table is given), and the outcome names the setup."""
+    from analysis.claims import claim_setup as setup_of
+    from analysis.claims import measure, quantities_frame
+
+    measured = measure({}, {}, CLAIMS, {"B": "runs/B/sec6/PD/seed3: left (test)"})
+    by_setup = {}
+    for claim, quantities in measured:
+        spec = next(s for s in CLAIMS if s.id == claim.id)
+        by_setup.setdefault(setup_of(spec), set()).add(claim.verdict)
+        assert claim.verdict != LOST or quantities == ()
+    assert by_setup["B"] == {LOST} and LOST not in by_setup["A"] | by_setup[""]
+    rows = pd.DataFrame([c.__dict__ for c, _ in measured])
+    rows.to_csv(tmp_path / "claims.csv", index=False)
+    quantities_frame(measured).to_csv(tmp_path / "q.csv", index=False)
+    outcome = P.outcome_from_tables(3, str(tmp_path / "claims.csv"), str(tmp_path / "q.csv"))
+    assert outcome["status"] == "lost B"
+    assert outcome["lost"] == ["runs/B/sec6/PD/seed3: left (test)"]
+    verdicts, _ = read_outcomes([outcome])
+    lost_ids = set(verdicts.loc[verdicts["verdict"] == LOST, "id"])
+    assert lost_ids == {s.id for s in CLAIMS if setup_of(s) == "B"}
 
 
 def test_outcomes_round_trip_and_a_lost_member_loses_every_claim(tmp_path):
@@ -246,7 +254,10 @@ def _panel(effects, claim="S5.1-b", lost=()):
     """Members whose PD − P and CD − C differences (both directions of Setup A) are ``effects``."""
     verdict_rows, q_rows = [], []
     for m, e in enumerate(effects):
-        verdict_rows.append({"member": m, "id": claim, "verdict": HOLDS if e > 0 else INCONCLUSIVE})
+        verdict = LOST if m in lost else HOLDS if e > 0 else INCONCLUSIVE
+        verdict_rows.append({"member": m, "id": claim, "verdict": verdict})
+        if m in lost:  # a lost member has no quantities (sims.panel.outcome_from_tables)
+            continue
         for where in ("+x", "-x"):
             for low, high in (("PD", "P"), ("CD", "C")):
                 q_rows.append(
@@ -286,6 +297,19 @@ def test_a_lost_member_is_counted_and_left_out():
     verdicts, quantities, members = _panel(effects, lost=(2,))
     row = panel_claims(verdicts, quantities, members).iloc[0]
     assert row["n_members"] == 5 and row["n_lost"] == 1
+
+
+def test_a_member_lost_on_one_setup_counts_for_the_other_setups_claims():
+    effects = np.full(6, 5.0) + np.arange(6) * 0.1
+    v_a, q_a, members = _panel(effects, claim="S5.1-b", lost=(2,))
+    v_b, q_b, _ = _panel(effects, claim="S5.2-b")
+    members["status"] = ["lost A" if m == 2 else "complete" for m in members["member"]]
+    verdicts, quantities = pd.concat([v_a, v_b]), pd.concat([q_a, q_b])
+    rows = panel_claims(verdicts, quantities, members).set_index("id")
+    assert (rows.loc["S5.1-b", "n_members"], rows.loc["S5.1-b", "n_lost"]) == (5, 1)
+    assert (rows.loc["S5.2-b", "n_members"], rows.loc["S5.2-b", "n_lost"]) == (6, 0)
+    corr = correlations(quantities, members).set_index("id")
+    assert corr.loc["S5.2-b", "rho"] == corr.loc["S5.2-b", "rho"]  # member 2 counts there
 
 
 def test_the_correlation_finds_the_parameter_that_sets_the_margin():

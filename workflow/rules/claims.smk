@@ -1,28 +1,31 @@
 rule paper_claims:
-    """The paper's claims checked against this run, paper-style (analysis.claims): the verdicts
-    and the inequalities each claim measured (what the panel tests across members)."""
+    """The paper's claims checked against one configuration's run, paper-style (analysis.claims):
+    the verdicts and the inequalities each claim measured (what the panel tests across members).
+    For a study's configuration it reads every session's /config too: the claims of a setup with
+    a session that left the physical regime are recorded as lost, the other setup's count."""
     input:
-        A_peaks=R("tables/A_peaks.csv"),
-        B_peaks=R("tables/B_peaks.csv"),
-        A_sec6_metrics=R("tables/A_sec6_metrics.csv"),
-        B_sec6_metrics=R("tables/B_sec6_metrics.csv"),
-        identified=R("tables/identified_vs_true.csv"),
-        A_ramp=R("identified/A_ramp.csv"),
-        B_ramp=R("identified/B_ramp.csv"),
-        A_pairs=R("identified/A_pairs.csv"),
-        B_pairs=R("identified/B_pairs.csv"),
+        A_peaks=P("tables/A_peaks.csv"),
+        B_peaks=P("tables/B_peaks.csv"),
+        A_sec6_metrics=P("tables/A_sec6_metrics.csv"),
+        B_sec6_metrics=P("tables/B_sec6_metrics.csv"),
+        identified=P("tables/identified_vs_true.csv"),
+        A_ramp=P("identified/A_ramp.csv"),
+        B_ramp=P("identified/B_ramp.csv"),
+        A_pairs=P("identified/A_pairs.csv"),
+        B_pairs=P("identified/B_pairs.csv"),
         log_A=c_session_log("A"),
         log_B=c_session_log("B"),
-        code=ANALYSIS_CODE,
+        sessions=all_logs,
+        code=CLAIMS_CODE,
     output:
-        csv=R("tables/claims_paper.csv"),
-        md=R("tables/claims_paper.md"),
-        quantities=R("tables/claims_quantities.csv"),
+        csv=P("tables/claims_paper.csv"),
+        md=P("tables/claims_paper.md"),
+        quantities=P("tables/claims_quantities.csv"),
     log:
-        R("tables/claims_paper.log"),
+        P("tables/claims_paper.log"),
     params:
-        config=sim_config(),
-        window_s=config["experiment"]["window_s"],
+        config=lambda w: sim_config(cfg(w)),
+        window_s=lambda w: cfg(w)["experiment"]["window_s"],
     script:
         "../scripts/claims.py"
 

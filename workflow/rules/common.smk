@@ -1,19 +1,66 @@
-# Shared helpers: the results root, the code each stage runs, target lists and input functions.
-# No rule lives here.
+# Shared helpers: the results root, the configurations of the studies, the code each stage runs,
+# target lists and input functions. No rule lives here.
 
+import re
 from pathlib import Path
 
 import analysis
 import sims
+from sims.studies import configurations, id_pattern
 
 #: Where every output goes (config key results_dir: results/ for the full run, results-smoke/ for
 #: the smoke run, so that a smoke run never overwrites the committed results).
 RESULTS = config.get("results_dir", "results")
 
+#: Every configuration the rules run (sims.studies): id → complete config; "" is the reference.
+CONFIGS = configurations(config)
+
+
+def root_of(config_id):
+    """The results root of a configuration: RESULTS for the reference, RESULTS/<id> otherwise."""
+    return RESULTS if config_id == "" else f"{RESULTS}/{config_id}"
+
+
+#: The wildcard {root} of the per-configuration rules: the reference's results root or one of
+#: the studies' configurations below it.
+ROOT_PATTERN = re.escape(RESULTS) + rf"(?:/(?:{id_pattern()}))?"
+#: The roots of the studies' configurations alone (rules whose outputs differ there: temporary
+#: logs, no report entries).
+STUDY_ROOT = re.escape(RESULTS) + rf"/(?:{id_pattern()})"
+ROOTS = {root_of(i): i for i in CONFIGS}
+
+
+wildcard_constraints:
+    root=ROOT_PATTERN,
+    setup="[AB]",
+    experiment="sec5|sec6",
+    case=r"[A-Za-z0-9_]+",
+    seed=r"\d+",
+
+
+def cfg(wildcards):
+    """The configuration of the {root} in ``wildcards``."""
+    try:
+        return CONFIGS[ROOTS[wildcards.root]]
+    except KeyError:
+        raise ValueError(f"{wildcards.root} is not a configuration of this config") from None
+
+
+def is_study(wildcards):
+    """True for a study's configuration (a panel member, a realism variant), False for the
+    reference: a study's sessions are temporary and a session that leaves the physical regime
+    is recorded as lost there (the reference run fails instead)."""
+    return ROOTS.get(wildcards.root, "") != ""
+
 
 def R(path):
-    """A path under the results root."""
+    """A path under the reference's results root."""
     return f"{RESULTS}/{path}"
+
+
+def P(path):
+    """A path under the results root of any configuration (the wildcard {root})."""
+    return "{root}/" + path
 
 
 def _code(package):
@@ -23,19 +70,21 @@ def _code(package):
 
 #: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
 #: analysis stages are downstream of the simulations, so a sims edit reruns them too).
-#: (sims/panel.py draws the panel's members and runs them: a member's values reach its run through
-#: its config, so editing the module does not rerun the sessions; sims/guidelines.py defines the
-#: sweeps, an input of their batches only.)
-SIMS_CODE = [p for p in _code(sims) if not p.endswith(("sims/panel.py", "sims/guidelines.py"))]
+#: (sims/panel.py, sims/realism.py and sims/studies.py derive the studies' configurations: a
+#: configuration's values reach its jobs through their parameters, so editing those modules
+#: reruns only what they change; sims/guidelines.py defines the sweeps, an input of their
+#: batches only.)
+NOT_SIMULATED = ("sims/panel.py", "sims/realism.py", "sims/studies.py", "sims/guidelines.py")
+SIMS_CODE = [p for p in _code(sims) if not p.endswith(NOT_SIMULATED)]
 ANALYSIS_CODE = _code(analysis)
-#: What a nested whole run (a panel member, a realism variant) executes: the package code but the
-#: panel's and the guidelines' own analysis and the figures, which its paper_claims target does not
-#: run (editing them must not rerun every member).
-NOT_NESTED = ("analysis/panel.py", "analysis/guidelines.py", "analysis/sweep.py")
-NESTED_CODE = [
-    *SIMS_CODE,
-    *(p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(NOT_NESTED)),
+#: What a configuration's claims run: the package code but the studies' own analysis and the
+#: figures (editing them must not rerun every member).
+NOT_NESTED = ("analysis/panel.py", "analysis/guidelines.py", "analysis/sweep.py", "analysis/realism.py")
+CLAIMS_CODE = [
+    p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(NOT_NESTED)
 ]
+#: What a guideline batch runs besides its sweeps: the sessions and the claims' analysis.
+NESTED_CODE = [*SIMS_CODE, *CLAIMS_CODE]
 
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
 #: that changing them does not rerun the sessions.
@@ -43,58 +92,81 @@ ANALYSIS_ONLY = {"experiment": ("window_s",), "sec6": ("rest_window_s", "rest_ba
 SIM_KEYS = ("control_period_s", "experiment", "sec6", "setup_a", "setup_b", "hand", "force_sensor")
 
 
-def sim_config():
-    """The part of the config a simulation reads (figure and analysis settings do not rerun it)."""
+def sim_config(c=None):
+    """The part of a configuration (default: the reference) that a simulation reads (figure and
+    analysis settings do not rerun it)."""
+    c = config if c is None else c
     out = {}
     for key in SIM_KEYS:
-        value = config[key]
+        value = c[key]
         if key in ANALYSIS_ONLY:
             value = {k: v for k, v in value.items() if k not in ANALYSIS_ONLY[key]}
         out[key] = value
     return out
 
 
-def _per_run(pattern, setup, experiment="sec5", seeds=None):
-    """``pattern`` expanded over the configured cases and seeds of a setup and experiment."""
-    seeds = config["seeds"] if seeds is None else seeds
-    cases = config["cases"] if experiment == "sec5" else config["sec6_cases"]
+def identify_config(c=None):
+    """What identification reads: the plants and the identification's own settings."""
+    c = config if c is None else c
+    return {**sim_config(c), "identification": c["identification"]}
+
+
+def runs(setup, seeds=None, experiment="sec5", root=None, c=None):
+    """Every run log of a setup and experiment of a configuration (default: the reference): one
+    per configured case and seed."""
+    c = config if c is None else c
+    seeds = c["seeds"] if seeds is None else seeds
+    cases = c["cases"] if experiment == "sec5" else c["sec6_cases"]
+    pattern = f"{root or RESULTS}/runs/{{setup}}/{{experiment}}/{{case}}/seed{{seed}}.mcap"
     return expand(pattern, setup=setup, experiment=experiment, case=cases, seed=seeds)
 
 
-def identify_config():
-    """What identification reads: the plants and the identification's own settings."""
-    return {**sim_config(), "identification": config["identification"]}
+def session_logs(experiment):
+    """An input function: every log of the {setup} and {seed} in its wildcards, of
+    ``experiment``, in the order of the per-session tables."""
+
+    def logs(wildcards):
+        c = cfg(wildcards)
+        return runs(wildcards.setup, [int(wildcards.seed)], experiment, wildcards.root, c)
+
+    return logs
 
 
-def runs(setup, seeds=None, experiment="sec5"):
-    """Every run log of a setup and experiment: one per configured case and seed."""
-    return _per_run(R("runs/{setup}/{experiment}/{case}/seed{seed}.mcap"), setup, experiment, seeds)
-
-
-def sec5_logs(wildcards):
-    """Every Sec. 5 session log of the setup in ``wildcards``, in the order of its peak tables."""
-    return runs(wildcards.setup)
-
-
-def sec6_logs(wildcards):
-    """Every Sec. 6.2 session log of the setup in ``wildcards``, in the order of its metric tables."""
-    return runs(wildcards.setup, experiment="sec6")
+def _per_run(wildcards, folder, experiment):
+    c = cfg(wildcards)
+    cases = c["cases"] if experiment == "sec5" else c["sec6_cases"]
+    pattern = f"{wildcards.root}/{folder}/{wildcards.setup}/{{case}}/seed{{seed}}.csv"
+    return expand(pattern, case=cases, seed=c["seeds"])
 
 
 def peak_tables(wildcards):
-    """Every per-run peak table (Sec. 5) of the setup in ``wildcards``."""
-    return _per_run(R("peaks/{setup}/{case}/seed{seed}.csv"), wildcards.setup)
+    """Every per-session peak table (Sec. 5) of the {root} and {setup} in ``wildcards``."""
+    return _per_run(wildcards, "peaks", "sec5")
 
 
 def sec6_tables(wildcards):
-    """Every per-run Sec. 6 metric table of the setup in ``wildcards``."""
-    return _per_run(R("sec6/{setup}/{case}/seed{seed}.csv"), wildcards.setup, "sec6")
+    """Every per-session Sec. 6 metric table of the {root} and {setup} in ``wildcards``."""
+    return _per_run(wildcards, "sec6", "sec6")
 
 
-def tables(setup):
+def all_logs(wildcards):
+    """Every session log of a study's configuration (its claims read which were lost); none for
+    the reference, whose sessions cannot be lost."""
+    if not is_study(wildcards):
+        return []
+    c = cfg(wildcards)
+    return [
+        log
+        for setup in ("A", "B")
+        for experiment in ("sec5", "sec6")
+        for log in runs(setup, None, experiment, wildcards.root, c)
+    ]
+
+
+def tables(setup, root=None):
     """The pooled tables of a setup: Sec. 5 and Sec. 6."""
     kinds = ["peaks", "summary", "ttests", "tracking", "sec6_metrics", "sec6_summary", "sec6_ttests"]
-    return expand(R("tables/{setup}_{kind}.csv"), setup=setup, kind=kinds)
+    return expand(f"{root or RESULTS}/tables/{{setup}}_{{kind}}.csv", setup=setup, kind=kinds)
 
 
 def figure(name):
@@ -109,14 +181,21 @@ def first_seed_runs(setup, experiment="sec5"):
 
 def identified_friction(wildcards):
     """The identified friction a run's compensator needs: none for NC or with friction_source truth."""
-    source = config[f"setup_{wildcards.setup.lower()}"]["compensator"]["friction_source"]
+    c = cfg(wildcards)
+    source = c[f"setup_{wildcards.setup.lower()}"]["compensator"]["friction_source"]
     if wildcards.case == "NC" or source == "truth":
         return []
-    return [R(f"identified/{wildcards.setup}.json")]
+    return [f"{wildcards.root}/identified/{wildcards.setup}.json"]
 
 
 def c_session_log(setup):
-    """The first seed's case-C log of a setup (the reversal claims), or none if C is not configured."""
-    if "C" not in config["cases"]:
-        return []
-    return R(f"runs/{setup}/sec5/C/seed{config['seeds'][0]}.mcap")
+    """An input function: the first seed's case-C log of a setup (the reversal claims), or none
+    if C is not configured."""
+
+    def log(wildcards):
+        c = cfg(wildcards)
+        if "C" not in c["cases"]:
+            return []
+        return f"{wildcards.root}/runs/{setup}/sec5/C/seed{c['seeds'][0]}.mcap"
+
+    return log

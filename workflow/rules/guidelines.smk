@@ -3,7 +3,7 @@
 # saw-wave comparison) on one setup and one member of the panel, its sessions run in memory and
 # reduced to rows (no logs); then the points' summary, the guidelines table, the saw comparison and
 # their figures. Member 0 is the configuration itself; member k ≥ 1 runs on its panel config and
-# the friction its own run identified, so its batches wait for its panel run.
+# the friction its own run identified, so its batches wait for its panel run (its outcome).
 
 from sims.guidelines import batch_ids
 
@@ -22,7 +22,12 @@ def batch_member_inputs(wildcards):
     friction it identified)."""
     if int(wildcards.member) == 0:
         return [R(f"identified/{wildcards.setup}.json")]
-    return [R(f"panel/m{wildcards.member}/outcome.json"), R(f"panel/m{wildcards.member}/config.yaml")]
+    member = R(f"panel/m{wildcards.member}")
+    return [
+        f"{member}/outcome.json",
+        f"{member}/config.yaml",
+        f"{member}/identified/{wildcards.setup}.json",
+    ]
 
 
 rule guidelines_batch:
@@ -39,7 +44,6 @@ rule guidelines_batch:
         # (its panel config.yaml); the sweeps' own settings from this config either way
         config=lambda w: {k: config[k] for k in SIM_KEYS} if int(w.member) == 0 else None,
         guidelines=config["guidelines"],
-        root=RESULTS,
     wildcard_constraints:
         member=r"\d+",
         setup="[AB]",

@@ -3,14 +3,12 @@ rule identify:
     input:
         code=SIMS_CODE,
     output:
-        laws=R("identified/{setup}.json"),
-        pairs=R("identified/{setup}_pairs.csv"),
+        laws=P("identified/{setup}.json"),
+        pairs=P("identified/{setup}_pairs.csv"),
     log:
-        R("identified/{setup}.log"),
+        P("identified/{setup}.log"),
     params:
-        config=identify_config(),
-    wildcard_constraints:
-        setup="[AB]",
+        config=lambda w: identify_config(cfg(w)),
     script:
         "../scripts/identify.py"
 
@@ -20,13 +18,11 @@ rule ramp:
     input:
         code=SIMS_CODE,
     output:
-        R("identified/{setup}_ramp.csv"),
+        P("identified/{setup}_ramp.csv"),
     log:
-        R("identified/{setup}_ramp.log"),
+        P("identified/{setup}_ramp.log"),
     params:
-        config=identify_config(),
-    wildcard_constraints:
-        setup="[AB]",
+        config=lambda w: identify_config(cfg(w)),
     script:
         "../scripts/ramp.py"
 
@@ -34,14 +30,23 @@ rule ramp:
 rule identified_vs_true:
     """The identified friction against the plants' ground truth."""
     input:
-        laws=expand(R("identified/{setup}.json"), setup=["A", "B"]),
-        pairs=expand(R("identified/{setup}_pairs.csv"), setup=["A", "B"]),
-        code=ANALYSIS_CODE,
+        laws=expand(P("identified/{setup}.json"), setup=["A", "B"], allow_missing=True),
+        pairs=expand(P("identified/{setup}_pairs.csv"), setup=["A", "B"], allow_missing=True),
+        code=CLAIMS_CODE,
     output:
-        report(R("tables/identified_vs_true.csv"), caption="../report/identified.rst", category="Tables"),
+        report(P("tables/identified_vs_true.csv"), caption="../report/identified.rst", category="Tables"),
     log:
-        R("tables/identified_vs_true.log"),
+        P("tables/identified_vs_true.log"),
     params:
-        config=sim_config(),
+        config=lambda w: sim_config(cfg(w)),
+    wildcard_constraints:
+        root=re.escape(RESULTS),
     script:
         "../scripts/identified_vs_true.py"
+
+
+use rule identified_vs_true as identified_vs_true_study with:
+    output:
+        P("tables/identified_vs_true.csv"),
+    wildcard_constraints:
+        root=STUDY_ROOT,

@@ -1,60 +1,57 @@
 # The panel of simulated experimenters and devices (issue 16, sims.panel, analysis.panel).
-# Member 0 is the paper-style run itself (results/); member k ≥ 1 is a whole paper-style run on its
-# own config, by a nested Snakemake, in results/panel/m<k>/, whose session logs are removed once
-# its claims are written (panel.keep_logs keeps them). Then the members' table, the panel's claims,
-# the correlations and their figures.
+# Member 0 is the paper-style run itself (results/); member k ≥ 1 is a configuration of the
+# studies (sims.studies): its sessions, identification, tables and claims are jobs of this
+# workflow's own rules under results/panel/m<k>/, its session logs temporary (panel.keep_logs
+# keeps them). Its outcome (verdicts and measured inequalities, small) is committed. Then the
+# members' table, the panel's claims, the correlations and their figures.
 
-from sims.panel import draw_members, member_config
+from sims.panel import draw_members
+from sims.studies import panel_ids
 
 #: Every member's drawn parameter values, member 0 (the reference) first: fixed by the config.
 PANEL_MEMBERS = draw_members(config)
-PANEL_IDS = [f"{m:02d}" for m in range(len(PANEL_MEMBERS))]
+PANEL_IDS = [i.removeprefix("panel/m") for i in panel_ids(config)]
+MEMBER = r"0[1-9]|[1-9]\d+"
 
 
 rule panel_config:
-    """The complete config of one drawn member (sims.panel.member_config)."""
+    """The complete config of one drawn member (sims.panel.member_config), as a record and for
+    the guidelines' batches on it."""
     output:
         R("panel/m{member}/config.yaml"),
     log:
         R("panel/m{member}/config.log"),
     params:
-        config=lambda w: member_config(config, int(w.member), PANEL_MEMBERS[int(w.member)]),
+        config=lambda w: CONFIGS[f"panel/m{w.member}"],
     wildcard_constraints:
-        member=r"0[1-9]|[1-9]\d+",
+        member=MEMBER,
     script:
         "../scripts/panel_config.py"
 
 
-rule panel_member:
-    """One drawn member's paper-style run (a nested `snakemake paper_claims`, every job tried):
-    its verdicts and inequalities, or the sessions in which its experimenter lost the device."""
+def member_claims(wildcards):
+    """A member's claims tables: member 0's are the paper-style run's own."""
+    root = RESULTS if int(wildcards.member) == 0 else R(f"panel/m{wildcards.member}")
+    return {
+        "claims": f"{root}/tables/claims_paper.csv",
+        "quantities": f"{root}/tables/claims_quantities.csv",
+    }
+
+
+rule panel_outcome:
+    """One member's outcome: its claims' verdicts and inequalities (the claims of a setup whose
+    experimenter lost the device recorded as lost). Committed: the unit that CI's sample of the
+    studies regenerates and compares."""
     input:
-        config=R("panel/m{member}/config.yaml"),
-        code=NESTED_CODE,
+        unpack(member_claims),
     output:
         R("panel/m{member}/outcome.json"),
     log:
-        R("panel/m{member}/run.log"),
-    params:
-        keep_logs=config["panel"]["keep_logs"],
-    threads: 2  # chosen: a nested run takes its sessions two at a time; on more cores several run side by side
+        R("panel/m{member}/outcome.log"),
     wildcard_constraints:
-        member=r"0[1-9]|[1-9]\d+",
+        member=r"\d\d+",
     script:
-        "../scripts/panel_member.py"
-
-
-rule panel_reference:
-    """Member 0's outcome: the paper-style run's own claims."""
-    input:
-        claims=R("tables/claims_paper.csv"),
-        quantities=R("tables/claims_quantities.csv"),
-    output:
-        R("panel/m00/outcome.json"),
-    log:
-        R("panel/m00/outcome.log"),
-    script:
-        "../scripts/panel_reference.py"
+        "../scripts/panel_outcome.py"
 
 
 rule panel_table:

@@ -1,36 +1,33 @@
 rule peaks:
-    """The 1.5 s windowed force peaks of every Sec. 5 session of a setup, one table per session
-    (analysis.peaks): one job per setup, so that one interpreter reads all its logs."""
+    """The 1.5 s windowed force peaks of every Sec. 5 session of a configuration, setup and seed,
+    one table per session (analysis.peaks): one job per setup and seed, so that one interpreter
+    reads all its cases' logs."""
     input:
-        logs=sec5_logs,
-        code=ANALYSIS_CODE,
+        logs=session_logs("sec5"),
+        code=CLAIMS_CODE,
     output:
-        expand(R("peaks/{{setup}}/{case}/seed{seed}.csv"), case=config["cases"], seed=config["seeds"]),
+        expand(P("peaks/{setup}/{case}/seed{seed}.csv"), case=config["cases"], allow_missing=True),
     log:
-        R("peaks/{setup}.log"),
+        P("peaks/{setup}_seed{seed}.log"),
     params:
-        window_s=config["experiment"]["window_s"],
-    wildcard_constraints:
-        setup="[AB]",
+        window_s=lambda w: cfg(w)["experiment"]["window_s"],
     script:
         "../scripts/peaks.py"
 
 
 rule hold_metrics:
-    """The Sec. 6.2 metrics of every session of a setup, one table per session: peak per movement,
-    and travel and rest in each hold (analysis.hold); one job per setup."""
+    """The Sec. 6.2 metrics of every session of a configuration, setup and seed, one table per
+    session: peak per movement, and travel and rest in each hold (analysis.hold)."""
     input:
-        logs=sec6_logs,
-        code=ANALYSIS_CODE,
+        logs=session_logs("sec6"),
+        code=CLAIMS_CODE,
     output:
-        expand(R("sec6/{{setup}}/{case}/seed{seed}.csv"), case=config["sec6_cases"], seed=config["seeds"]),
+        expand(P("sec6/{setup}/{case}/seed{seed}.csv"), case=config["sec6_cases"], allow_missing=True),
     log:
-        R("sec6/{setup}.log"),
+        P("sec6/{setup}_seed{seed}.log"),
     params:
-        window_s=config["experiment"]["window_s"],
-        rest_window_s=config["sec6"]["rest_window_s"],
-        rest_band_m=config["sec6"]["rest_band_m"],
-    wildcard_constraints:
-        setup="[AB]",
+        window_s=lambda w: cfg(w)["experiment"]["window_s"],
+        rest_window_s=lambda w: cfg(w)["sec6"]["rest_window_s"],
+        rest_band_m=lambda w: cfg(w)["sec6"]["rest_band_m"],
     script:
         "../scripts/hold_metrics.py"

@@ -1,48 +1,22 @@
 # The claims under each realism knob of the plants (issue 15, sims.realism): `snakemake realism`.
-# Each variant is a whole run of the claims in its own results folder, by a nested Snakemake on a
-# config written for it; its session logs are removed once its claims are written.
+# Each variant is a configuration of the studies (sims.studies): its sessions, identification,
+# tables and claims are jobs of this workflow's own rules under results/realism/<variant>/, its
+# session logs temporary. The variant "all" is the reference configuration itself: its claims
+# are the paper-style run's. Each variant's claims table is committed (CI's sample of the studies
+# regenerates and compares it).
 
 from sims.realism import VARIANTS
 
 
-rule realism_config:
-    """The complete config of one realism variant (sims.realism.variant_config)."""
-    output:
-        R("realism/{variant}/config.yaml"),
-    log:
-        R("realism/{variant}/config.log"),
-    params:
-        config=lambda w: {**config, "results_dir": R(f"realism/{w.variant}")},
-    wildcard_constraints:
-        variant="|".join(VARIANTS),
-    script:
-        "../scripts/realism_config.py"
-
-
-rule realism_claims:
-    """The claims of one variant: a nested `snakemake paper_claims` on its config (its logs
-    removed)."""
-    input:
-        config=R("realism/{variant}/config.yaml"),
-        code=NESTED_CODE,
-    output:
-        R("realism/{variant}/tables/claims_paper.csv"),
-    log:
-        R("realism/{variant}/claims.log"),
-    params:
-        runs=lambda w: R(f"realism/{w.variant}/runs"),
-    threads: 2  # chosen: a nested run takes its sessions two at a time; on more cores several run side by side
-    wildcard_constraints:
-        variant="|".join(VARIANTS),
-    shell:
-        "python -m snakemake paper_claims --cores {threads} --nolock --quiet rules"
-        " --configfile {input.config} > {log} 2>&1 && rm -rf {params.runs}"
+def variant_claims(variant):
+    """A variant's claims table (the reference's own for ``all``)."""
+    return R("tables/claims_paper.csv") if variant == "all" else R(f"realism/{variant}/tables/claims_paper.csv")
 
 
 rule realism_table:
     """Claims × variants: results/tables/realism.csv (analysis.realism)."""
     input:
-        claims=expand(R("realism/{variant}/tables/claims_paper.csv"), variant=VARIANTS),
+        claims=[variant_claims(v) for v in VARIANTS],
         code=ANALYSIS_CODE,
     output:
         R("tables/realism.csv"),

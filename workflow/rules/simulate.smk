@@ -1,17 +1,28 @@
 rule simulate:
-    """One experimenter session on a setup, experiment and compensator case (sims.experiment)."""
+    """One experimenter session of a configuration (the wildcard {root}) on a setup, experiment
+    and compensator case (sims.experiment). A study's sessions are temporary (removed once their
+    tables are made; panel.keep_logs keeps them), and one that leaves the physical regime is
+    written with its /config saying so (lost), for its claims to count as lost."""
     input:
         friction=identified_friction,
         code=SIMS_CODE,
     output:
-        R("runs/{setup}/{experiment}/{case}/seed{seed}.mcap"),
+        P("runs/{setup}/{experiment}/{case}/seed{seed}.mcap"),
     log:
-        R("runs/{setup}/{experiment}/{case}/seed{seed}.log"),
+        P("runs/{setup}/{experiment}/{case}/seed{seed}.log"),
     params:
-        config=sim_config(),
+        config=lambda w: sim_config(cfg(w)),
+        record_loss=is_study,
     wildcard_constraints:
-        setup="[AB]",
-        experiment="sec5|sec6",
-        seed=r"\d+",
+        root=re.escape(RESULTS),
     script:
         "../scripts/simulate.py"
+
+
+use rule simulate as simulate_study with:
+    output:
+        P("runs/{setup}/{experiment}/{case}/seed{seed}.mcap")
+        if config["panel"]["keep_logs"]
+        else temp(P("runs/{setup}/{experiment}/{case}/seed{seed}.mcap")),
+    wildcard_constraints:
+        root=STUDY_ROOT,

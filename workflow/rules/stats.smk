@@ -2,31 +2,54 @@ rule stats:
     """Pooled peaks, mean ± sd per case and direction, and t-tests between cases (analysis.stats)."""
     input:
         peaks=peak_tables,
-        code=ANALYSIS_CODE,
+        code=CLAIMS_CODE,
     output:
-        peaks=R("tables/{setup}_peaks.csv"),
-        summary=report(R("tables/{setup}_summary.csv"), caption="../report/summary.rst", category="Tables"),
-        ttests=report(R("tables/{setup}_ttests.csv"), caption="../report/ttests.rst", category="Tables"),
-        tracking=report(R("tables/{setup}_tracking.csv"), caption="../report/tracking.rst", category="Tables"),
+        peaks=P("tables/{setup}_peaks.csv"),
+        summary=report(P("tables/{setup}_summary.csv"), caption="../report/summary.rst", category="Tables"),
+        ttests=report(P("tables/{setup}_ttests.csv"), caption="../report/ttests.rst", category="Tables"),
+        tracking=report(P("tables/{setup}_tracking.csv"), caption="../report/tracking.rst", category="Tables"),
     log:
-        R("tables/{setup}_stats.log"),
+        P("tables/{setup}_stats.log"),
+    wildcard_constraints:
+        root=re.escape(RESULTS),
     script:
         "../scripts/stats.py"
+
+
+use rule stats as stats_study with:
+    output:
+        peaks=P("tables/{setup}_peaks.csv"),
+        summary=P("tables/{setup}_summary.csv"),
+        ttests=P("tables/{setup}_ttests.csv"),
+        tracking=P("tables/{setup}_tracking.csv"),
+    wildcard_constraints:
+        root=STUDY_ROOT,
 
 
 rule sec6_stats:
     """Sec. 6.2: pooled metrics, their summary per case, and t-tests of the peaks (analysis.sec6_tables)."""
     input:
         metrics=sec6_tables,
-        code=ANALYSIS_CODE,
+        code=CLAIMS_CODE,
     output:
-        metrics=R("tables/{setup}_sec6_metrics.csv"),
-        summary=report(R("tables/{setup}_sec6_summary.csv"), caption="../report/sec6_summary.rst", category="Tables"),
-        ttests=report(R("tables/{setup}_sec6_ttests.csv"), caption="../report/ttests.rst", category="Tables"),
+        metrics=P("tables/{setup}_sec6_metrics.csv"),
+        summary=report(P("tables/{setup}_sec6_summary.csv"), caption="../report/sec6_summary.rst", category="Tables"),
+        ttests=report(P("tables/{setup}_sec6_ttests.csv"), caption="../report/ttests.rst", category="Tables"),
     log:
-        R("tables/{setup}_sec6_stats.log"),
+        P("tables/{setup}_sec6_stats.log"),
+    wildcard_constraints:
+        root=re.escape(RESULTS),
     script:
         "../scripts/sec6_stats.py"
+
+
+use rule sec6_stats as sec6_stats_study with:
+    output:
+        metrics=P("tables/{setup}_sec6_metrics.csv"),
+        summary=P("tables/{setup}_sec6_summary.csv"),
+        ttests=P("tables/{setup}_sec6_ttests.csv"),
+    wildcard_constraints:
+        root=STUDY_ROOT,
 
 
 rule tables:

@@ -1,11 +1,12 @@
 """Snakemake script of rule paper_claims."""
 
-from analysis.claims import make_claims
+from analysis.claims import lost_setups, make_claims
 from sims.files import start_job
 from sims.log import damaged_logs_removed
 
 start_job(snakemake.log[0])
 with damaged_logs_removed():
-    inputs = dict(snakemake.input.items())
+    inputs = {k: v for k, v in snakemake.input.items() if k not in ("sessions", "code")}
     p, out = snakemake.params, snakemake.output
-    make_claims(inputs, p.config, p.window_s, out.csv, out.md, out.quantities)
+    lost = lost_setups(list(snakemake.input.sessions))
+    make_claims(inputs, p.config, p.window_s, out.csv, out.md, out.quantities, lost)

@@ -16,7 +16,7 @@ if member == 0:
     friction = Path(snakemake.input.member[0])
 else:
     config = yaml.safe_load(Path(snakemake.input.member[1]).read_text())
-    friction = Path(snakemake.params.root) / f"panel/m{w.member}/identified/{w.setup}.json"
+    friction = Path(snakemake.input.member[2])
 config["guidelines"] = snakemake.params.guidelines
 rows = batch_table(
     config,

@@ -1,4 +1,4 @@
-"""Snakemake script of rule simulate."""
+"""Snakemake script of rules simulate and simulate_study."""
 
 from sims.experiment import run_to_file
 from sims.files import start_job
@@ -15,4 +15,5 @@ run_to_file(
     False,
     w.experiment,
     friction,
+    record_loss=snakemake.params.record_loss,
 )

@@ -15,7 +15,7 @@
 # time and never below 5, since a job killed at its limit costs more than a generous limit.
 
 executor: slurm
-jobs: 100                            # chosen: submissions in flight; the panel of 12 has ~60 jobs
+jobs: 100                            # chosen: submissions in flight; the default run has ~420 jobs, most of them sessions
 # What one job may take, for the grouped jobs below: Snakemake sums the cores and memory of a
 # group's jobs that could run in parallel and stacks them in series to stay within these, so a
 # group asks for no more than one node has (SITE: a node's cores and memory).
@@ -33,25 +33,16 @@ default-resources:
   runtime: 5                         # minutes; analysis and figure jobs: 2–8 s each
   cpus_per_task: 1
 
-set-threads:
-  panel_member: 2                    # a member's nested run: its sessions two at a time (SITE: more, if nodes have them)
-  realism_claims: 2
-
 set-resources:
   simulate:
     mem_mb: 1500                     # a Setup B session: peak RSS 603 MB (sims.bench)
     runtime: 5                       # a Setup B session: 16.7 s (sims.bench); Setup A 3.3 s
+  simulate_study:                    # a panel member's or realism variant's session: the same
+    mem_mb: 1500
+    runtime: 5
   identify:
     mem_mb: 1500                     # Setup B's identification: 3 joints, each a short session
     runtime: 5                       # 3.5 s (job times of a full run)
-  panel_member:
-    mem_mb: 4000                     # two sessions at a time plus the nested Snakemake: the full run's peak 1.8 GB (README, Panel)
-    runtime: 15                      # 124 s on 2 cores (mean of 11, job times of a full run)
-    cpus_per_task: 2
-  realism_claims:
-    mem_mb: 4000
-    runtime: 15
-    cpus_per_task: 2
   guidelines_batch:
     mem_mb: 1500                     # one session at a time, in memory (no log): a Setup B session's 603 MB
     runtime: 25                      # the longest batch, Setup B's 42-point α × R_d map of 10-cycle sessions: 421 s on 2 busy cores (README, Guidelines)
@@ -65,10 +56,13 @@ groups:
   peaks: analysis
   hold_metrics: analysis
   stats: analysis
+  stats_study: analysis
   sec6_stats: analysis
+  sec6_stats_study: analysis
   identified_vs_true: analysis
+  identified_vs_true_study: analysis
   paper_claims: analysis
-  panel_reference: analysis
+  panel_outcome: analysis
   fig03: figures
   fig04: figures
   fig06: figures
@@ -86,7 +80,7 @@ groups:
   guidelines_curves_figure: figures
   saw_figure: figures
 group-components:
-  short: 20                          # every identification, ramp and member config of a run in one job
+  short: 20                          # up to 20 identifications, ramps and member configs in one job
   analysis: 20
   figures: 10
   panel: 4

@@ -1,0 +1,178 @@
+"""Studies: named sets of configurations derived from the config, each run by the paper's own rules.
+
+A **configuration** is a complete config that the workflow's rules (identify, ramp, simulate,
+peaks, hold metrics, stats, claims) run as they run the reference one. Its **id** is a path
+below the results root: ``""`` for the reference configuration (the paper-style run, today's
+paths), ``panel/m07`` for panel member 7 (:mod:`sims.panel`), ``realism/stiction`` for a realism
+variant (:mod:`sims.realism`). The workflow's wildcard ``root`` is ``<results_dir>`` or
+``<results_dir>/<id>``, and a rule's parameters are read from :func:`configurations`' entry for
+it: so a member's sessions are jobs of the one DAG, not a nested workflow.
+
+Which configurations alias the reference: panel member 0 and the realism variant ``all`` are
+the reference configuration itself (sims.panel, sims.realism), so their outcomes are read from
+the reference run instead of being simulated twice.
+
+This module only derives configs; it runs nothing (the workflow orchestrates).
+"""
+
+from __future__ import annotations
+
+import functools
+import json
+import re
+from collections.abc import Mapping
+
+from sims.panel import draw_members, member_config
+from sims.realism import VARIANTS, variant_config
+
+__all__ = [
+    "ALIASES",
+    "STUDIES",
+    "check_workflow_config",
+    "configuration",
+    "configurations",
+    "expected_runs_to_cover",
+    "id_pattern",
+    "outcome_path",
+    "panel_ids",
+    "realism_ids",
+    "sample",
+    "study_ids",
+]
+
+#: The studies whose configurations run through the paper's rules.
+STUDIES = ("panel", "realism")
+#: Configurations equal to the reference one: their outcome is the reference's.
+ALIASES = ("panel/m00", "realism/all")
+
+
+def check_workflow_config(config: dict) -> None:
+    """Every check the workflow makes of its config before any job, in the Snakefile's order:
+    the schema and the keys' relations (:func:`sims.config.validate`, after reading the numbers
+    Snakemake's ``--config`` passes as strings), the panel's ranges and members
+    (:func:`sims.panel.check_panel`) and the guidelines (:func:`sims.guidelines.check_guidelines`).
+
+    Raises
+    ------
+    sims.config.ConfigError
+        Naming the key, the value and what is allowed.
+    """
+    from sims.config import coerce_cli_values, validate
+    from sims.guidelines import check_guidelines
+    from sims.panel import check_panel
+
+    validate(coerce_cli_values(config), workflow=True)
+    check_panel(config)
+    check_guidelines(config)
+
+
+def panel_ids(config: Mapping) -> list[str]:
+    """The panel's configuration ids, member 0 (the reference) first: ``panel/m00`` …"""
+    return [f"panel/m{m:02d}" for m in range(config["panel"]["members"])]
+
+
+def realism_ids() -> list[str]:
+    """The realism variants' configuration ids, in the order of their table."""
+    return [f"realism/{v}" for v in VARIANTS]
+
+
+def id_pattern() -> str:
+    """A regular expression that every configuration id below the results root matches."""
+    variants = "|".join(re.escape(v) for v in VARIANTS if f"realism/{v}" not in ALIASES)
+    return rf"panel/m\d\d+|realism/(?:{variants})"
+
+
+def _derive(config: Mapping, config_id: str) -> dict:
+    if config_id == "":
+        return dict(config)
+    study, _, name = config_id.partition("/")
+    if study == "panel":
+        member = int(name.removeprefix("m"))
+        return member_config(config, member, draw_members(config)[member])
+    if study == "realism":
+        out = variant_config(config, name)
+        out["results_dir"] = f"{config.get('results_dir', 'results')}/{config_id}"
+        return out
+    raise KeyError(config_id)
+
+
+@functools.lru_cache(maxsize=4)
+def _cached(frozen: str) -> dict[str, dict]:
+    config = json.loads(frozen)
+    ids = [i for i in ["", *panel_ids(config), *realism_ids()] if i not in ALIASES]
+    return {i: _derive(config, i) for i in ids}
+
+
+def configurations(config: Mapping) -> dict[str, dict]:
+    """Every configuration of every study by id, the reference (``""``) first, the aliases of
+    the reference (:data:`ALIASES`) left out. Pure and cached: the same config gives the same
+    configurations (do not modify them)."""
+    return _cached(json.dumps(config, sort_keys=True, default=str))
+
+
+def configuration(config: Mapping, config_id: str) -> dict:
+    """One configuration by id (:func:`configurations`).
+
+    Raises
+    ------
+    KeyError
+        For an id that is not one of this config's configurations.
+    """
+    return configurations(config)[config_id]
+
+
+def outcome_path(config_id: str) -> str:
+    """The committed outcome of a study's configuration, relative to the results root: what CI's
+    sample of the studies regenerates and compares byte for byte (a member's verdicts and
+    inequalities; a realism variant's claims table)."""
+    study, _, _ = config_id.partition("/")
+    if study == "panel":
+        return f"{config_id}/outcome.json"
+    if study == "realism":
+        return f"{config_id}/tables/claims_paper.csv"
+    raise KeyError(config_id)
+
+
+def study_ids(config: Mapping) -> list[str]:
+    """Every study configuration whose outcome is committed (the reference and its aliases
+    aside), in a fixed order: the panel's members, then the realism variants."""
+    return [i for i in configurations(config) if i]
+
+
+def sample(ids: list[str], seed: int, budget_s: float, cost_s: Mapping[str, float]) -> list[str]:
+    """A reproducible random sample of ``ids`` whose estimated cost fits ``budget_s``: the ids in
+    the order of a permutation drawn from ``seed``, taken while their summed cost (``cost_s``:
+    study → seconds, the study being the id's first component) stays within the budget; at
+    least one id whatever the budget (a run that rechecks nothing proves nothing)."""
+    import random
+
+    order = list(ids)
+    random.Random(seed).shuffle(order)
+    out: list[str] = []
+    spent = 0.0
+    for i in order:
+        cost = cost_s[i.partition("/")[0]]
+        if out and spent + cost > budget_s:
+            continue
+        out.append(i)
+        spent += cost
+    return out
+
+
+def expected_runs_to_cover(n: int, k: int) -> float:
+    """The expected number of runs, each rechecking ``k`` of ``n`` configurations drawn afresh
+    (uniformly, without replacement within a run), until every one has been rechecked at least
+    once: Σ_{j≥0} P(not all seen after j runs), by inclusion–exclusion over the unseen ones."""
+    from math import comb
+
+    if not 0 < k <= n:
+        raise ValueError(f"k = {k} must be in 1 … n = {n}")
+    total, j = 0.0, 0
+    while True:
+        p_all = sum(
+            (-1) ** u * comb(n, u) * (comb(n - u, k) / comb(n, k)) ** j for u in range(n + 1)
+        )
+        if 1.0 - p_all < 1e-12:
+            return total
+        total += 1.0 - p_all
+        j += 1

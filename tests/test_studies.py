@@ -1,0 +1,89 @@
+"""The studies' configurations (issue 24) and CI's sample of them (issue 26): ids, derivation,
+aliases, the reproducible sample and its coverage."""
+
+import re
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from sims import panel as P
+from sims.config import load
+from sims.realism import VARIANTS, variant_config
+from sims.studies import (
+    ALIASES,
+    configurations,
+    expected_runs_to_cover,
+    id_pattern,
+    outcome_path,
+    sample,
+    study_ids,
+)
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load()
+
+
+def test_the_reference_comes_first_and_every_member_and_variant_follows(config):
+    configs = configurations(config)
+    ids = list(configs)
+    members = config["panel"]["members"]
+    assert ids[0] == "" and configs[""] == config
+    assert ids[1:members] == [f"panel/m{m:02d}" for m in range(1, members)]
+    assert ids[members:] == [f"realism/{v}" for v in VARIANTS if v != "all"]
+    assert not set(ALIASES) & set(ids)  # member 0 and "all" are the reference itself
+    assert all(re.fullmatch(id_pattern(), i) for i in ids[1:])
+    assert not re.fullmatch(id_pattern(), "realism/all")
+    assert study_ids(config) == ids[1:]
+
+
+def test_a_configuration_is_what_its_study_derives(config):
+    configs = configurations(config)
+    m3 = P.member_config(config, 3, P.draw_members(config)[3])
+    assert configs["panel/m03"] == m3 and configs["panel/m03"]["seeds"] == [3]
+    delay = variant_config(config, "delay")
+    delay["results_dir"] = "results/realism/delay"
+    assert configs["realism/delay"] == delay
+    assert configurations(config) is configs  # cached: the same object for the same config
+
+
+def test_outcome_paths(config):
+    assert outcome_path("panel/m07") == "panel/m07/outcome.json"
+    assert outcome_path("realism/sensor") == "realism/sensor/tables/claims_paper.csv"
+    with pytest.raises(KeyError):
+        outcome_path("guidelines/m01")
+
+
+def test_the_sample_is_reproducible_and_fits_its_budget():
+    ids = [f"panel/m{m:02d}" for m in range(1, 12)] + ["realism/delay", "realism/ideal"]
+    cost = {"panel": 100.0, "realism": 50.0}
+    a = sample(ids, 1234, 420.0, cost)
+    assert a == sample(ids, 1234, 420.0, cost)
+    assert a != sample(ids, 4321, 420.0, cost)  # drawn afresh with the commit
+    assert sum(cost[i.split("/")[0]] for i in a) <= 420.0
+    assert sample(ids, 1, 0.0, cost) and len(sample(ids, 1, 0.0, cost)) == 1
+    assert sorted(sample(ids, 1, 1e9, cost)) == sorted(ids)
+
+
+@given(
+    n=st.integers(1, 30),
+    seed=st.integers(0, 2**60),
+    budget=st.floats(0, 5000),
+)
+def test_any_sample_is_a_set_of_the_ids_within_the_budget(n, seed, budget):
+    ids = [f"panel/m{m:02d}" for m in range(1, n + 1)]
+    chosen = sample(ids, seed, budget, {"panel": 100.0})
+    assert len(set(chosen)) == len(chosen) >= 1 and set(chosen) <= set(ids)
+    assert len(chosen) == 1 or 100.0 * len(chosen) <= budget
+
+
+def test_expected_runs_to_cover_known_answers():
+    """k = n: one run; k = 1: the coupon collector's n·H_n (n = 3: 5.5); n = 2, k = 1: 3."""
+    assert expected_runs_to_cover(5, 5) == pytest.approx(1.0)
+    assert expected_runs_to_cover(3, 1) == pytest.approx(5.5)
+    assert expected_runs_to_cover(2, 1) == pytest.approx(3.0)
+    assert expected_runs_to_cover(16, 4) > expected_runs_to_cover(16, 8) > 1
+    with pytest.raises(ValueError, match="k = 0"):
+        expected_runs_to_cover(4, 0)
