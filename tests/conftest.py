@@ -46,6 +46,24 @@ SMOKE = [
 ]
 
 
+def smoke_elsewhere(work: Path) -> tuple[list[str], Path]:
+    """The smoke workflow of the project copied to ``work`` (:func:`copy_project`), run in
+    another directory as Snakemake documents it (``--snakefile``, ``--directory``, the config
+    files by absolute path): the command and the directory its results-smoke/ goes to."""
+    run = work / "elsewhere"
+    run.mkdir(exist_ok=True)
+    config = work / "workflow" / "config"
+    cmd = [*SMOKE[:4], str(config / "default.yaml"), str(config / "smoke.yaml")]
+    return [
+        *cmd[:4],
+        "--snakefile",
+        str(work / "Snakefile"),
+        "--directory",
+        str(run),
+        *cmd[4:],
+    ], run
+
+
 def copy_project(work: Path) -> dict:
     """The workflow and the packages in ``work``, and an environment that imports the copies (so
     that a test may edit their code without touching the checkout)."""

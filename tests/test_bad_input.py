@@ -8,6 +8,7 @@ sees it, and the workflow's config is checked through Snakemake itself.
 
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -15,6 +16,7 @@ import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 from sims.__main__ import main
 
@@ -214,6 +216,33 @@ WORKFLOW_CASES = [
 
 @pytest.mark.parametrize(
     ("config", "named"), [c[1:] for c in WORKFLOW_CASES], ids=[c[0] for c in WORKFLOW_CASES]
+)
+def test_the_workflows_checks_refuse_a_bad_config(config, named):
+    """Every case, in process: the checks the Snakefile makes (sims.studies.check_workflow_config)
+    on the config Snakemake builds from the default and ``--config`` (its own parser)."""
+    from snakemake.cli import parse_config
+    from snakemake.utils import update_config
+
+    from sims.config import ConfigError
+    from sims.studies import check_workflow_config
+
+    base = yaml.safe_load((ROOT / "workflow" / "config" / "default.yaml").read_text())
+    update_config(base, parse_config(config))
+    with pytest.raises(ConfigError, match=re.escape(named)):
+        check_workflow_config(base)
+
+
+#: One case of each check, through Snakemake itself, in the default run (all of them: -m workflow).
+CLI_CASES = ("seeds-duplicate", "panel-range-empty", "guidelines-members")
+
+
+@pytest.mark.parametrize(
+    ("config", "named"),
+    [
+        c[1:] if c[0] in CLI_CASES else pytest.param(*c[1:], marks=pytest.mark.workflow)
+        for c in WORKFLOW_CASES
+    ],
+    ids=[c[0] for c in WORKFLOW_CASES],
 )
 def test_the_workflow_refuses_a_bad_config_before_any_job(config, named):
     cmd = [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", *config]

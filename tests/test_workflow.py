@@ -1,4 +1,6 @@
-"""The workflow's smoke run end to end, in a temporary directory."""
+"""The workflow's smoke run end to end, in a temporary directory and run from another one
+(``--snakefile``/``--directory``): behind the marker ``workflow`` (CI runs it, ``uv run pytest -m
+workflow``); the dry runs and the README's tables are checked in the default run."""
 
 import os
 import re
@@ -9,43 +11,35 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
-from conftest import SMOKE, copy_project
+from conftest import copy_project, smoke_elsewhere
 
 ROOT = Path(__file__).resolve().parents[1]
+workflow = pytest.mark.workflow
 
 
 @pytest.fixture(scope="module")
 def smoke_work(tmp_path_factory):
+    """The smoke run of the default target, the guidelines and the report, from another
+    directory: (the command, the directory it runs in, the environment)."""
     work = tmp_path_factory.mktemp("workflow")
     env = copy_project(work)
-    done = subprocess.run([*SMOKE, "-q"], cwd=work, env=env, capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr[-3000:]
-    done = subprocess.run(  # the paper's future work (issue 18): not part of all
-        [*SMOKE[:3], "guidelines", *SMOKE[3:], "-q"],  # (--configfile takes every word after it)
-        cwd=work,
-        env=env,
-        capture_output=True,
-        text=True,
-    )
-    assert done.returncode == 0, done.stderr[-3000:]
-    report = subprocess.run(
-        [*SMOKE, "--report", "results-smoke/report.html"],
-        cwd=work,
-        env=env,
-        capture_output=True,
-        text=True,
-    )
-    assert report.returncode == 0, report.stderr[-3000:]
-    return work, env
+    smoke, run = smoke_elsewhere(work)
+    for extra in ([], ["guidelines"], ["--report", "results-smoke/report.html"]):
+        # a target before --configfile, which takes every word after it
+        cmd = [*smoke[:3], *extra, *smoke[3:], "-q", "rules"]
+        done = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr[-3000:]
+    return smoke, run, env
 
 
 @pytest.fixture(scope="module")
 def smoke(smoke_work):
-    work, _ = smoke_work
-    assert not (work / "results").exists()  # the smoke run never writes over the full run's
-    return work / "results-smoke"
+    _, run, _ = smoke_work
+    assert not (run / "results").exists()  # the smoke run never writes over the full run's
+    return run / "results-smoke"
 
 
+@workflow
 def test_every_target_exists(smoke):
     for name in ["fig03", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"]:
         for ext in ("png", "pdf"):
@@ -69,6 +63,7 @@ def test_every_target_exists(smoke):
             assert (smoke / "runs" / setup / "sec6" / case / "seed0.mcap").exists()
 
 
+@workflow
 def test_the_panel_ran_with_its_logs_removed(smoke):
     """The smoke panel (member 0 and one drawn member): its tables, figures and claims columns,
     and the drawn member's session logs removed once its claims were written."""
@@ -85,10 +80,11 @@ def test_the_panel_ran_with_its_logs_removed(smoke):
         assert (smoke / "figures" / f"{name}.png").stat().st_size > 10_000
     member = smoke / "panel" / "m01"
     assert (member / "outcome.json").exists() and (member / "config.yaml").exists()
-    assert not (member / "runs").exists()
+    assert not list((member / "runs").rglob("*.mcap"))  # temporary: removed once read
     assert (smoke / "runs").exists()  # member 0's (the paper-style run's) are kept
 
 
+@workflow
 def test_the_guidelines_ran_on_both_members(smoke):
     """The smoke guidelines: every batch, table and figure; member 0's saw comparison re-ran PD
     and got the paper-style run's peaks exactly (the same session, in memory)."""
@@ -148,6 +144,7 @@ def test_dry_run_of_the_guidelines_is_consistent():
     assert "guidelines_table" in counts or "Nothing to be done" in done.stdout + done.stderr
 
 
+@workflow
 def test_tables_have_the_expected_rows(smoke):
     summary = pd.read_csv(smoke / "tables" / "A_summary.csv")
     assert len(summary) == 5 * 2  # five cases, two directions
@@ -191,33 +188,34 @@ def _job_counts(*args):
 
 
 def test_dry_run_of_the_panel_is_consistent():
-    """The default target runs the panel (M − 1 drawn members, member 0 from the paper-style
-    run); the paper target runs none of it."""
+    """The default target runs the panel in one DAG (issue 24): every drawn member's sessions are
+    simulate jobs (M − 1 members × 16 sessions), with their own identification, tables and claims;
+    member 0 is the paper-style run. The paper target runs none of it."""
     from sims.config import load
 
-    n = load()["panel"]["members"]
+    config = load()
+    n = config["panel"]["members"]
+    sessions = 2 * (len(config["cases"]) + len(config["sec6_cases"])) * len(config["seeds"])
     counts = _job_counts("--forceall")
-    assert counts["panel_config"] == counts["panel_member"] == str(n - 1)
-    assert counts["panel_reference"] == counts["panel_table"] == counts["claims"] == "1"
+    assert counts["simulate"] == str(sessions)
+    assert counts["simulate_study"] == str((n - 1) * 2 * 8)
+    assert counts["panel_outcome"] == counts["paper_claims"] == str(n)
+    assert counts["identify"] == counts["ramp"] == str(2 * n)
+    assert counts["panel_table"] == counts["claims"] == "1"
     paper = _job_counts("paper", "--forceall")
-    assert not any(rule.startswith("panel") for rule in paper) and "claims" not in paper
-    assert paper["paper_claims"] == "1"
+    assert not any(rule.startswith("panel") or rule.endswith("_study") for rule in paper)
+    assert paper["paper_claims"] == "1" and "claims" not in paper
 
 
 def test_dry_run_of_the_realism_target_is_consistent():
-    """`snakemake -n realism`: one config and one nested claims run per variant, then the table
-    and the figure."""
+    """`snakemake -n realism`: each variant but ``all`` (the reference itself) is a configuration
+    whose sessions and claims are jobs of the DAG, then the table and the figure."""
     from sims.realism import VARIANTS
 
-    done = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "realism", "--quiet", "rules"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
-    assert done.returncode == 0, done.stderr
-    counts = dict(re.findall(r"^(realism\w*)\s+(\d+)$", done.stdout, flags=re.M))
-    assert counts["realism_config"] == counts["realism_claims"] == str(len(VARIANTS))
+    counts = _job_counts("realism", "--forceall")
+    variants = len(VARIANTS) - 1
+    assert counts["simulate_study"] == str(variants * 16)
+    assert counts["paper_claims"] == str(variants + 1)
     assert counts["realism_table"] == counts["realism_figure"] == "1"
 
 
@@ -240,19 +238,18 @@ def test_readme_shows_the_committed_realism_table():
     assert block == markdown(table).strip()
 
 
-def _dry_run_jobs(work: Path, env: dict) -> str:
-    done = subprocess.run([*SMOKE, "-n"], cwd=work, env=env, capture_output=True, text=True)
+def _dry_run_jobs(smoke_work, *extra: str) -> str:
+    smoke, run, env = smoke_work
+    done = subprocess.run([*smoke, "-n", *extra], cwd=run, env=env, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-2000:]
     return done.stdout
 
 
+@workflow
 def test_an_analysis_setting_does_not_rerun_the_sessions(smoke_work):
     """The simulations get only the keys they read: a new window length reruns the analysis."""
-    work, env = smoke_work
-    cmd = [*SMOKE, "-n", "--config", "sec6={rest_window_s: 0.4}"]
-    done = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
-    assert done.returncode == 0, done.stderr[-2000:]
-    assert "rule hold_metrics:" in done.stdout and "rule simulate:" not in done.stdout
+    jobs = _dry_run_jobs(smoke_work, "--config", "sec6={rest_window_s: 0.4}")
+    assert "rule hold_metrics:" in jobs and "rule simulate" not in jobs
 
 
 def _edit(path: Path) -> None:
@@ -262,17 +259,20 @@ def _edit(path: Path) -> None:
     os.utime(path, (later, later))
 
 
+@workflow
 def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     """Package code is an input of its rules: after an edit the default command reruns what
     depends on it, and nothing else (issue 12: results follow the code)."""
-    work, env = smoke_work
-    assert "Nothing to be done" in _dry_run_jobs(work, env)
+    _, run, _ = smoke_work
+    work = run.parent
+    assert "Nothing to be done" in _dry_run_jobs(smoke_work)
     _edit(work / "analysis" / "peaks.py")
-    jobs = _dry_run_jobs(work, env)
+    jobs = _dry_run_jobs(smoke_work)
     assert "rule peaks:" in jobs and "rule claims:" in jobs
-    assert "rule simulate:" not in jobs and "rule identify:" not in jobs
+    assert "rule simulate" not in jobs and "rule identify:" not in jobs
     _edit(work / "sims" / "hand.py")
-    assert "rule simulate:" in _dry_run_jobs(work, env)
+    jobs = _dry_run_jobs(smoke_work)
+    assert "rule simulate:" in jobs and "rule simulate_study:" in jobs
 
 
 def test_readme_shows_the_committed_panel():
