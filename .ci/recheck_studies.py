@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import filecmp
+import os
 import shutil
 import subprocess
 import sys
@@ -25,11 +26,17 @@ import time
 from pathlib import Path
 
 from sims.config import load
+from sims.guidelines import SWEEPS, batch_points
 from sims.studies import expected_runs_to_cover, outcome_path, sample, study_ids
 
-#: Wall time of one configuration on 2 cores, seconds (measured: the default run's job times,
-#: README "Fast feedback"), to size the sample.
-COST_S = {"panel": 100.0, "realism": 100.0}
+#: Job-seconds of one panel member's or realism variant's configuration on this kind of machine
+#: (measured: README "Fast feedback"), to size the sample.
+CONFIGURATION_S = 170.0
+#: A session's cost per simulated second (s/s), Setup A and B (sims.bench: 3.25 s for A's
+#: 91.5 s session, 16.65 s for B's 181.5 s), and a batch's fixed cost (its process, the
+#: member's identification), for the guidelines' batches.
+SESSION_S_PER_S = {"A": 0.036, "B": 0.092}
+BATCH_FIXED_S = 15.0
 #: The tables made from every outcome: rechecked after the sample, on every run.
 DERIVED = [
     "tables/panel_members.csv",
@@ -40,8 +47,41 @@ DERIVED = [
     "claims.md",
     "tables/realism.csv",
 ]
-DERIVED_RULES = ["panel_outcome", "panel_table", "claims", "realism_table"]
+#: The same for the guidelines, made from every batch's rows (where all of them are committed).
+DERIVED_GUIDELINES = [
+    "tables/guidelines_points.csv",
+    "tables/guidelines.csv",
+    "tables/saw.csv",
+    "tables/saw_ttests.csv",
+]
+DERIVED_RULES = ["panel_outcome", "panel_table", "claims", "realism_table", "guidelines_table"]
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "all", "--quiet", "rules"]
+
+
+def _batch_cost_s(config: dict, config_id: str) -> float:
+    """A guidelines batch's job-seconds: its sessions' simulated time × the setup's cost."""
+    _, member, name = config_id.split("/")
+    setup, sweep = name.split("_", 1)
+    spec = SWEEPS[sweep]
+    points = batch_points(config["guidelines"], sweep, int(member.removeprefix("m")))
+    if spec.experiment == "sec5":
+        cycles = (
+            config["guidelines"]["sec5_cycles"] if spec.short else config["experiment"]["n_cycles"]
+        )
+        beats = {"A": 2, "B": 4}[setup] * cycles  # a cycle: there and back (A), a square (B)
+        simulated = config["hand"]["lead_in_s"] + beats / config["hand"]["metronome_hz"]
+    else:
+        sec6 = config["sec6"]
+        simulated = config["hand"]["lead_in_s"] + sec6["n_movements"] * sec6["movement_period_s"]
+    sessions = len(points) * len(spec.cases)
+    return BATCH_FIXED_S + sessions * simulated * SESSION_S_PER_S[setup]
+
+
+def cost_s(config: dict, config_id: str) -> float:
+    """The estimated job-seconds of regenerating one configuration's outcome."""
+    if config_id.startswith("guidelines/"):
+        return _batch_cost_s(config, config_id)
+    return CONFIGURATION_S
 
 
 def _commit_seed() -> int:
@@ -64,17 +104,33 @@ def _regenerate(paths: list[Path], extra: list[str]) -> list[str]:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--budget-s", type=float, required=True, help="seconds for the sample")
+    parser.add_argument(
+        "--budget-s", type=float, required=True, help="wall seconds for the sample, on all cores"
+    )
     parser.add_argument("--results", default="results", help="the results root (default results)")
+    parser.add_argument(
+        "--include",
+        nargs="*",
+        default=[],
+        metavar="ID",
+        help="configurations to recheck besides the sample (e.g. panel/m07 guidelines/m01/B_K)",
+    )
     args = parser.parse_args()
     config = load()
     root = Path(args.results)
     ids = [i for i in study_ids(config) if (root / outcome_path(i)).is_file()]
-    chosen = sample(ids, _commit_seed(), args.budget_s, COST_S)
+    costs = {i: cost_s(config, i) for i in ids}
+    cores = os.cpu_count() or 1
+    unknown = sorted(set(args.include) - set(ids))
+    if unknown:
+        parser.error(f"--include {unknown[0]}: not a committed configuration (e.g. {ids[0]})")
+    chosen = sample(ids, _commit_seed(), args.budget_s * cores, costs)
+    chosen += [i for i in args.include if i not in chosen]
     runs = expected_runs_to_cover(len(ids), len(chosen))
     print(
         f"studies: rechecking {len(chosen)} of {len(ids)} committed configurations "
-        f"({', '.join(chosen)}); every one is rechecked after {runs:.1f} runs on average"
+        f"({', '.join(chosen)}); at this size of sample every one is rechecked after "
+        f"{runs:.1f} runs on average"
     )
     start = time.perf_counter()
     differing = _regenerate([root / outcome_path(i) for i in chosen], [])
@@ -89,6 +145,11 @@ def main() -> None:
                 f"{root / outcome_path(i)}' and commit it (see results/README.md)"
             )
     derived = [root / p for p in DERIVED]
+    batches = [i for i in study_ids(config) if i.startswith("guidelines/")]
+    if all((root / outcome_path(i)).is_file() for i in batches):
+        derived += [root / p for p in DERIVED_GUIDELINES]
+    else:
+        print("studies: the guidelines' batches are not all committed: their tables not rechecked")
     for p in _regenerate(derived, ["--allowed-rules", *DERIVED_RULES]):
         failed = True
         print(

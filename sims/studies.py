@@ -32,6 +32,7 @@ __all__ = [
     "configuration",
     "configurations",
     "expected_runs_to_cover",
+    "guideline_ids",
     "id_pattern",
     "outcome_path",
     "panel_ids",
@@ -130,20 +131,32 @@ def outcome_path(config_id: str) -> str:
         return f"{config_id}/outcome.json"
     if study == "realism":
         return f"{config_id}/tables/claims_paper.csv"
+    if study == "guidelines":
+        return f"{config_id}.csv"
     raise KeyError(config_id)
+
+
+def guideline_ids(config: Mapping) -> list[str]:
+    """The guidelines' batches as ids ``guidelines/m<k>/<setup>_<sweep>``: a batch (one sweep on
+    one setup and member, :func:`sims.guidelines.batch_ids`) runs its points' sessions in memory
+    in one job, and its rows are its committed outcome."""
+    from sims.guidelines import batch_ids
+
+    return [f"guidelines/m{m}/{setup}_{sweep}" for m, setup, sweep in batch_ids(config)]
 
 
 def study_ids(config: Mapping) -> list[str]:
     """Every study configuration whose outcome is committed (the reference and its aliases
-    aside), in a fixed order: the panel's members, then the realism variants."""
-    return [i for i in configurations(config) if i]
+    aside), in a fixed order: the panel's members, the realism variants, the guidelines'
+    batches."""
+    return [*(i for i in configurations(config) if i), *guideline_ids(config)]
 
 
 def sample(ids: list[str], seed: int, budget_s: float, cost_s: Mapping[str, float]) -> list[str]:
     """A reproducible random sample of ``ids`` whose estimated cost fits ``budget_s``: the ids in
-    the order of a permutation drawn from ``seed``, taken while their summed cost (``cost_s``:
-    study → seconds, the study being the id's first component) stays within the budget; at
-    least one id whatever the budget (a run that rechecks nothing proves nothing)."""
+    the order of a permutation drawn from ``seed``, each taken if the summed cost (``cost_s``:
+    id → seconds) stays within the budget; at least one id whatever the budget (a run that
+    rechecks nothing proves nothing)."""
     import random
 
     order = list(ids)
@@ -151,7 +164,7 @@ def sample(ids: list[str], seed: int, budget_s: float, cost_s: Mapping[str, floa
     out: list[str] = []
     spent = 0.0
     for i in order:
-        cost = cost_s[i.partition("/")[0]]
+        cost = cost_s[i]
         if out and spent + cost > budget_s:
             continue
         out.append(i)

@@ -36,7 +36,8 @@ def test_the_reference_comes_first_and_every_member_and_variant_follows(config):
     assert not set(ALIASES) & set(ids)  # member 0 and "all" are the reference itself
     assert all(re.fullmatch(id_pattern(), i) for i in ids[1:])
     assert not re.fullmatch(id_pattern(), "realism/all")
-    assert study_ids(config) == ids[1:]
+    batches = [i for i in study_ids(config) if i.startswith("guidelines/")]
+    assert study_ids(config) == ids[1:] + batches and len(batches) > 100
 
 
 def test_a_configuration_is_what_its_study_derives(config):
@@ -52,17 +53,18 @@ def test_a_configuration_is_what_its_study_derives(config):
 def test_outcome_paths(config):
     assert outcome_path("panel/m07") == "panel/m07/outcome.json"
     assert outcome_path("realism/sensor") == "realism/sensor/tables/claims_paper.csv"
+    assert outcome_path("guidelines/m01/B_K") == "guidelines/m01/B_K.csv"
     with pytest.raises(KeyError):
-        outcome_path("guidelines/m01")
+        outcome_path("sweeps/m01")
 
 
 def test_the_sample_is_reproducible_and_fits_its_budget():
     ids = [f"panel/m{m:02d}" for m in range(1, 12)] + ["realism/delay", "realism/ideal"]
-    cost = {"panel": 100.0, "realism": 50.0}
+    cost = {i: 100.0 if i.startswith("panel") else 50.0 for i in ids}
     a = sample(ids, 1234, 420.0, cost)
     assert a == sample(ids, 1234, 420.0, cost)
     assert a != sample(ids, 4321, 420.0, cost)  # drawn afresh with the commit
-    assert sum(cost[i.split("/")[0]] for i in a) <= 420.0
+    assert sum(cost[i] for i in a) <= 420.0
     assert sample(ids, 1, 0.0, cost) and len(sample(ids, 1, 0.0, cost)) == 1
     assert sorted(sample(ids, 1, 1e9, cost)) == sorted(ids)
 
@@ -74,7 +76,7 @@ def test_the_sample_is_reproducible_and_fits_its_budget():
 )
 def test_any_sample_is_a_set_of_the_ids_within_the_budget(n, seed, budget):
     ids = [f"panel/m{m:02d}" for m in range(1, n + 1)]
-    chosen = sample(ids, seed, budget, {"panel": 100.0})
+    chosen = sample(ids, seed, budget, dict.fromkeys(ids, 100.0))
     assert len(set(chosen)) == len(chosen) >= 1 and set(chosen) <= set(ids)
     assert len(chosen) == 1 or 100.0 * len(chosen) <= budget
 

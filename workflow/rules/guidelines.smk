@@ -3,7 +3,7 @@
 # saw-wave comparison) on one setup and one member of the panel, its sessions run in memory and
 # reduced to rows (no logs); then the points' summary, the guidelines table, the saw comparison and
 # their figures. Member 0 is the configuration itself; member k ≥ 1 runs on its panel config and
-# the friction its own run identified, so its batches wait for its panel run (its outcome).
+# the friction its own identification found (not the rest of its run).
 
 from sims.guidelines import batch_ids
 
@@ -18,22 +18,22 @@ BATCH_CODE = [
 
 
 def batch_member_inputs(wildcards):
-    """Member 0: the identified friction of this run; member k: its panel run (its config and the
-    friction it identified)."""
+    """Member 0: the identified friction of this run; member k: its config and the friction its
+    own identification found (the rule identify of its configuration, sims.studies): a batch
+    waits for nothing else of the member's run."""
     if int(wildcards.member) == 0:
-        return [R(f"identified/{wildcards.setup}.json")]
+        return {"friction": R(f"identified/{wildcards.setup}.json")}
     member = R(f"panel/m{wildcards.member}")
-    return [
-        f"{member}/outcome.json",
-        f"{member}/config.yaml",
-        f"{member}/identified/{wildcards.setup}.json",
-    ]
+    return {
+        "friction": f"{member}/identified/{wildcards.setup}.json",
+        "member_config": f"{member}/config.yaml",
+    }
 
 
 rule guidelines_batch:
     """One sweep on one setup and member: every point's session, reduced to rows (analysis.sweep)."""
     input:
-        member=batch_member_inputs,
+        unpack(batch_member_inputs),
         code=BATCH_CODE,
     output:
         R("guidelines/m{member}/{setup}_{sweep}.csv"),

@@ -13,10 +13,9 @@ w = snakemake.wildcards
 member = int(w.member)
 if member == 0:
     config = dict(snakemake.params.config)
-    friction = Path(snakemake.input.member[0])
 else:
-    config = yaml.safe_load(Path(snakemake.input.member[1]).read_text())
-    friction = Path(snakemake.input.member[2])
+    config = yaml.safe_load(Path(snakemake.input.member_config).read_text())
+friction = Path(snakemake.input.friction)
 config["guidelines"] = snakemake.params.guidelines
 rows = batch_table(
     config,
