@@ -50,6 +50,7 @@ set-resources:
 # Short jobs go to the scheduler together, not one two-second job each: a group's connected jobs
 # run as one SLURM job, and group-components packs that many unconnected ones into it.
 groups:
+  simulate_study: sessions           # a study's sessions (panel members, realism variants): seconds to a minute each
   ramp: short
   identify: short
   panel_config: short
@@ -80,6 +81,7 @@ groups:
   guidelines_curves_figure: figures
   saw_figure: figures
 group-components:
+  sessions: 16                       # chosen: one configuration's worth of sessions a SLURM job (2 cores: 1–3 min in all)
   short: 20                          # up to 20 identifications, ramps and member configs in one job
   analysis: 20
   figures: 10
