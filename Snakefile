@@ -27,7 +27,8 @@
 #                                                member's; its tables/claims_paper.csv committed
 #   results/tables/realism.csv, figures/realism.{png,pdf}   claims × realism variants
 #
-#   results/guidelines/m<k>/<setup>_<sweep>.csv  one sweep's rows on member k (sims.guidelines, analysis.sweep)
+#   results/guidelines/m<k>/<setup>_<sweep>.csv  one sweep's rows on member k (sims.guidelines, analysis.sweep;
+#                                                committed: the batch's outcome)
 #   results/tables/guidelines{,_points}.csv, saw{,_ttests}.csv   the guidelines and PD_saw vs PD
 #   results/figures/guidelines_{maps,curves}.{png,pdf}, saw.{png,pdf}
 #

@@ -12,6 +12,15 @@ Which configurations alias the reference: panel member 0 and the realism variant
 the reference configuration itself (sims.panel, sims.realism), so their outcomes are read from
 the reference run instead of being simulated twice.
 
+The guidelines' **batches** (:mod:`sims.guidelines`: one sweep on one setup and member, its
+points' sessions run in memory in one job and reduced to rows) are the third study: their ids
+``guidelines/m<k>/<setup>_<sweep>`` (:func:`guideline_ids`) name committed outcomes that CI
+samples like the others, but a batch is not a configuration of the paper's rules (its hundreds
+of short sessions would each pay a job's start and write a log that nothing keeps).
+
+Every configuration's outcome is small and committed (:func:`outcome_path`), so that CI can
+regenerate a reproducible sample of them (:func:`sample`, :func:`expected_runs_to_cover`).
+
 This module only derives configs; it runs nothing (the workflow orchestrates).
 """
 
