@@ -44,6 +44,7 @@ rule panel_outcome:
     studies regenerates and compares."""
     input:
         unpack(member_claims),
+        code=str(Path(sims.__file__).parent / "panel.py"),  # sims.panel.outcome_from_tables
     output:
         R("panel/m{member}/outcome.json"),
     log:
