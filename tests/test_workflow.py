@@ -271,7 +271,7 @@ def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     _edit(work / "analysis" / "peaks.py")
     jobs = _dry_run_jobs(smoke_work)
     assert "rule peaks:" in jobs and "rule claims:" in jobs
-    assert "rule simulate:" not in jobs  # the reference's sessions (a member's logs were temporary)
+    assert "rule simulate:" not in jobs and "rule identify:" not in jobs  # (a member's logs: temp)
     _edit(work / "sims" / "hand.py")
     jobs = _dry_run_jobs(smoke_work)
     assert "rule simulate:" in jobs and "rule simulate_study:" in jobs
