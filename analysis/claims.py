@@ -44,9 +44,10 @@ __all__ = [
     "Quantity",
     "Spec",
     "case_comparisons",
+    "claim_sessions",
     "claim_setup",
     "evaluate",
-    "lost_setups",
+    "lost_sessions",
     "make_claims",
     "measure",
     "quantities_frame",
@@ -576,10 +577,19 @@ def claim_setup(spec: Spec) -> str:
     return spec.claim[6] if spec.claim.startswith("Setup ") else ""
 
 
-def lost_setups(logs: Sequence[str]) -> dict[str, str]:
-    """The setups that lost the device in these session logs: setup → what was lost (each lost
-    session's path and message, ``; ``-joined), from the ``lost`` entry of their ``/config``
-    (:func:`sims.experiment.run_to_file` with ``record_loss``)."""
+def claim_sessions(spec: Spec) -> str:
+    """The key of the sessions a claim reads, as :func:`lost_sessions` gives them: ``"A sec5"``
+    (Sec. 5's on Setup A), ``"B sec6"`` (Sec. 6.2's on B), …; ``""`` for the claims that read no
+    session (identification, the ramp test, the synthetic S4.1)."""
+    experiment = {"5": "sec5", "6": "sec6"}.get(spec.section[:1])
+    setup = claim_setup(spec)
+    return f"{setup} {experiment}" if experiment and setup else ""
+
+
+def lost_sessions(logs: Sequence[str]) -> dict[str, str]:
+    """The sessions that lost the device among these logs, by setup and experiment (``"B sec6"``
+    → each lost session's path and message, ``; ``-joined), from the ``lost`` entry of their
+    ``/config`` (:func:`sims.experiment.run_to_file` with ``record_loss``)."""
     from sims.log import read_log
 
     lost: dict[str, list[str]] = {}
@@ -587,8 +597,9 @@ def lost_setups(logs: Sequence[str]) -> dict[str, str]:
         config, _ = read_log(path, [])
         if config.get("lost"):
             name = "/".join(Path(path).with_suffix("").parts[-5:])
-            lost.setdefault(config["setup"], []).append(f"{name}: {config['lost']}")
-    return {setup: "; ".join(reasons) for setup, reasons in sorted(lost.items())}
+            key = f"{config['setup']} {config['experiment']}"
+            lost.setdefault(key, []).append(f"{name}: {config['lost']}")
+    return {key: "; ".join(reasons) for key, reasons in sorted(lost.items())}
 
 
 def _lost_claim(spec: Spec, reason: str) -> Claim:
@@ -608,14 +619,15 @@ def measure(
     ``A_sec6_metrics``, ``B_sec6_metrics``, ``identified`` (identified_vs_true), ``A_ramp``,
     ``B_ramp``, ``identified_pairs`` (both setups' pairs) and ``reversal``
     (:func:`reversal_table`). A claim whose data are missing comes out ``not evaluated`` with
-    the reason in its ``why``; a claim whose setup is in ``lost`` (setup → what was lost,
-    :func:`lost_setups`) comes out :data:`LOST` with no quantities, its tables unread.
+    the reason in its ``why``; a claim whose sessions are in ``lost`` (``"B sec6"`` → what was lost,
+    :func:`lost_sessions`) comes out :data:`LOST` with no quantities, its tables unread.
     """
     out_rows = []
     lost = lost or {}
     for spec in specs:
-        if claim_setup(spec) in lost:
-            out_rows.append((_lost_claim(spec, f"lost the device: {lost[claim_setup(spec)]}"), ()))
+        if claim_sessions(spec) in lost:
+            reason = f"lost the device: {lost[claim_sessions(spec)]}"
+            out_rows.append((_lost_claim(spec, reason), ()))
             continue
         try:
             out = spec.check(tables, config, spec)
@@ -758,14 +770,18 @@ def make_claims(
     """Read the workflow's tables (and the C runs' logs), check every claim, write CSV and
     Markdown (and the measured inequalities, :func:`quantities_frame`, to ``quantities_out``).
     ``inputs`` maps the names of :func:`evaluate`'s tables to CSV paths, plus ``A_pairs``,
-    ``B_pairs`` and ``log_A``, ``log_B`` (the C sessions' MCAP logs); ``lost``: the setups that
-    lost the device (:func:`measure`), whose C logs are not read."""
+    ``B_pairs`` and ``log_A``, ``log_B`` (the C sessions' MCAP logs); ``lost``: the sessions that
+    lost the device (:func:`measure`); a setup's C log is not read where its Sec. 5 was lost."""
     lost = lost or {}
     names = ("A_peaks", "B_peaks", "A_sec6_metrics", "B_sec6_metrics", "identified")
     tables = {k: pd.read_csv(inputs[k]) for k in (*names, "A_ramp", "B_ramp")}
     pairs = [pd.read_csv(inputs[f"{s}_pairs"]).assign(setup=s) for s in ("A", "B")]
     tables["identified_pairs"] = pd.concat(pairs, ignore_index=True)
-    logs = {s: inputs[f"log_{s}"] for s in ("A", "B") if inputs.get(f"log_{s}") and s not in lost}
+    logs = {
+        s: inputs[f"log_{s}"]
+        for s in ("A", "B")
+        if inputs.get(f"log_{s}") and f"{s} sec5" not in lost
+    }
     tables["reversal"] = (
         reversal_table(logs, window_s)
         if logs

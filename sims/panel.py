@@ -310,20 +310,25 @@ def members_frame(members: Sequence[Mapping[str, float]]):
 
 def outcome_from_tables(member: int, claims_csv: str, quantities_csv: str) -> dict:
     """A member's outcome: its verdicts (id, verdict) and measured inequalities, read from its
-    paper-style claims tables. ``status``: ``complete``, or ``lost A`` / ``lost B`` / ``lost A B``
-    where the claims of a setup were lost (a session left the physical regime, the claims' verdict
-    ``lost``); ``lost`` lists what was lost, a setup's sessions in one entry (those claims'
-    ``why``)."""
+    paper-style claims tables. ``status``: ``complete``, or ``lost`` and which sessions
+    (``lost B sec6``, ``lost A sec5, B sec6``) where the claims reading them were lost (a session
+    of that setup and experiment left the physical regime: those claims' verdict ``lost``);
+    ``lost`` lists what was lost, one entry per setup and experiment (those claims' ``why``)."""
     import pandas as pd
 
     claims = pd.read_csv(claims_csv, keep_default_na=False)
     quantities = pd.read_csv(quantities_csv, keep_default_na=False)
     lost_rows = claims[claims["verdict"] == "lost"]
-    setups = sorted({c[6] for c in lost_rows["claim"] if c.startswith("Setup ")})
+    sessions = sorted(
+        {
+            f"{c[6]} sec{str(s)[0]}"
+            for c, s in zip(lost_rows["claim"], lost_rows["section"], strict=True)
+        }
+    )
     reasons = list(dict.fromkeys(w.removeprefix("lost the device: ") for w in lost_rows["why"]))
     return {
         "member": member,
-        "status": "lost " + " ".join(setups) if setups else "complete",
+        "status": "lost " + ", ".join(sessions) if sessions else "complete",
         "lost": reasons,
         "verdicts": claims[["id", "verdict"]].to_dict("records"),
         "quantities": quantities.to_dict("records"),

@@ -155,7 +155,7 @@ def test_a_session_that_leaves_the_regime_is_written_with_its_loss_when_asked(
     reason in its /config; the reference's raises. (check_session is made to refuse a short
     session, so the test runs in a second.)"""
     import sims.regime
-    from analysis.claims import lost_setups
+    from analysis.claims import lost_sessions
     from sims.experiment import run_to_file
     from sims.regime import RegimeError
 
@@ -173,31 +173,41 @@ def test_a_session_that_leaves_the_regime_is_written_with_its_loss_when_asked(
     out.parent.mkdir(parents=True)
     run_to_file("A", "NC", 1, short, out, False, record_loss=True)
     reason = "runs/A/sec5/NC/seed1: the Setup A session left the physical regime (test)"
-    assert lost_setups([str(out)]) == {"A": reason}
+    assert lost_sessions([str(out)]) == {"A sec5": reason}
 
 
-def test_a_lost_setup_loses_its_own_claims_only(tmp_path):
-    """The claims of the setup that lost the device are lost; the other setup's are measured
-    (here: not evaluated, as no table is given), and the outcome names the setup."""
-    from analysis.claims import claim_setup as setup_of
-    from analysis.claims import measure, quantities_frame
+def test_a_lost_session_loses_the_claims_that_read_it_only(tmp_path):
+    """A Setup B Sec. 6.2 session lost: the Sec. 6.2 claims of Setup B are lost; the others
+    (Setup B's Sec. 5 and identification, all of Setup A's) are measured (here: not evaluated, as
+    no table is given), and the outcome names the sessions."""
+    from analysis.claims import claim_sessions, measure, quantities_frame
 
-    measured = measure({}, {}, CLAIMS, {"B": "runs/B/sec6/PD/seed3: left (test)"})
-    by_setup = {}
+    measured = measure({}, {}, CLAIMS, {"B sec6": "runs/B/sec6/PD/seed3: left (test)"})
+    by_sessions = {}
     for claim, quantities in measured:
         spec = next(s for s in CLAIMS if s.id == claim.id)
-        by_setup.setdefault(setup_of(spec), set()).add(claim.verdict)
+        by_sessions.setdefault(claim_sessions(spec), set()).add(claim.verdict)
         assert claim.verdict != LOST or quantities == ()
-    assert by_setup["B"] == {LOST} and LOST not in by_setup["A"] | by_setup[""]
+    assert by_sessions["B sec6"] == {LOST}
+    assert not any(LOST in v for k, v in by_sessions.items() if k != "B sec6")
+    assert set(by_sessions) == {"", "A sec5", "A sec6", "B sec5", "B sec6"}
     rows = pd.DataFrame([c.__dict__ for c, _ in measured])
     rows.to_csv(tmp_path / "claims.csv", index=False)
     quantities_frame(measured).to_csv(tmp_path / "q.csv", index=False)
     outcome = P.outcome_from_tables(3, str(tmp_path / "claims.csv"), str(tmp_path / "q.csv"))
-    assert outcome["status"] == "lost B"
+    assert outcome["status"] == "lost B sec6"
     assert outcome["lost"] == ["runs/B/sec6/PD/seed3: left (test)"]
     verdicts, _ = read_outcomes([outcome])
     lost_ids = set(verdicts.loc[verdicts["verdict"] == LOST, "id"])
-    assert lost_ids == {s.id for s in CLAIMS if setup_of(s) == "B"}
+    assert (
+        lost_ids
+        == {s.id for s in CLAIMS if claim_sessions(s) == "B sec6"}
+        == {
+            "S6.2-aB",
+            "S6.2-bB",
+            "S6.2-cB",
+        }
+    )
 
 
 def test_outcomes_round_trip_and_a_lost_member_loses_every_claim(tmp_path):
@@ -303,7 +313,7 @@ def test_a_member_lost_on_one_setup_counts_for_the_other_setups_claims():
     effects = np.full(6, 5.0) + np.arange(6) * 0.1
     v_a, q_a, members = _panel(effects, claim="S5.1-b", lost=(2,))
     v_b, q_b, _ = _panel(effects, claim="S5.2-b")
-    members["status"] = ["lost A" if m == 2 else "complete" for m in members["member"]]
+    members["status"] = ["lost A sec5" if m == 2 else "complete" for m in members["member"]]
     verdicts, quantities = pd.concat([v_a, v_b]), pd.concat([q_a, q_b])
     rows = panel_claims(verdicts, quantities, members).set_index("id")
     assert (rows.loc["S5.1-b", "n_members"], rows.loc["S5.1-b", "n_lost"]) == (5, 1)

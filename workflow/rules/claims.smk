@@ -1,8 +1,9 @@
 rule paper_claims:
     """The paper's claims checked against one configuration's run, paper-style (analysis.claims):
     the verdicts and the inequalities each claim measured (what the panel tests across members).
-    For a study's configuration it reads every session's /config too: the claims of a setup with
-    a session that left the physical regime are recorded as lost, the other setup's count."""
+    For a study's configuration it reads every session's /config too: the claims that read a
+    setup's experiment in which a session left the physical regime are recorded as lost, the
+    others count."""
     input:
         A_peaks=P("tables/A_peaks.csv"),
         B_peaks=P("tables/B_peaks.csv"),
