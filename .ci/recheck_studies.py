@@ -30,8 +30,8 @@ from sims.guidelines import SWEEPS, batch_points
 from sims.studies import expected_runs_to_cover, outcome_path, sample, study_ids
 
 #: Job-seconds of one panel member's or realism variant's configuration on this kind of machine
-#: (measured: README "Fast feedback"), to size the sample.
-CONFIGURATION_S = 170.0
+#: (measured: panel member 3 regenerated alone, 189 s user + 9 s system), to size the sample.
+CONFIGURATION_S = 200.0
 #: A session's cost per simulated second (s/s), Setup A and B (sims.bench: 3.25 s for A's
 #: 91.5 s session, 16.65 s for B's 181.5 s), and a batch's fixed cost (its process, the
 #: member's identification), for the guidelines' batches.
