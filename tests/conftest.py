@@ -53,15 +53,8 @@ def smoke_elsewhere(work: Path) -> tuple[list[str], Path]:
     run = work / "elsewhere"
     run.mkdir(exist_ok=True)
     config = work / "workflow" / "config"
-    cmd = [*SMOKE[:4], str(config / "default.yaml"), str(config / "smoke.yaml")]
-    return [
-        *cmd[:4],
-        "--snakefile",
-        str(work / "Snakefile"),
-        "--directory",
-        str(run),
-        *cmd[4:],
-    ], run
+    cmd = [*SMOKE[:5], "--snakefile", str(work / "Snakefile"), "--directory", str(run)]
+    return [*cmd, "--configfile", str(config / "default.yaml"), str(config / "smoke.yaml")], run
 
 
 def copy_project(work: Path) -> dict:
