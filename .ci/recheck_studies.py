@@ -55,7 +55,8 @@ DERIVED_GUIDELINES = [
     "tables/saw_ttests.csv",
 ]
 DERIVED_RULES = ["panel_outcome", "panel_table", "claims", "realism_table", "guidelines_table"]
-SNAKEMAKE = [sys.executable, "-m", "snakemake", "--cores", "all", "--quiet", "rules"]
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]  # then the targets, then OPTIONS
+OPTIONS = ["--cores", "all", "--quiet", "rules"]  # (--quiet takes every word after it)
 
 
 def _batch_cost_s(config: dict, config_id: str) -> float:
@@ -95,7 +96,7 @@ def _regenerate(paths: list[Path], extra: list[str]) -> list[str]:
     for k, p in enumerate(paths):
         shutil.copy2(p, aside / str(k))
         p.unlink()
-    done = subprocess.run([*SNAKEMAKE, *extra, *map(str, paths)], check=False)
+    done = subprocess.run([*SNAKEMAKE, *map(str, paths), *extra, *OPTIONS], check=False)
     if done.returncode != 0:
         print(f"FAILED: the workflow exited {done.returncode}", file=sys.stderr)
         sys.exit(1)
