@@ -5,7 +5,7 @@ lifted onto a real controller as it is. Every compensator works on ``n`` indepen
 parameters are per joint and ``step`` takes and returns one value per joint. Units are the joint's
 own: N and m for a prismatic joint (Setup A), N·m and rad for a revolute one (Setup B).
 
-Equations are numbered as in the paper (``../shared/paper``):
+Equations are numbered as in the paper (*Some Improvements in Elastoplastic Friction Compensator*):
 
 - ``gsat`` is eq. (19); :class:`FrictionLaw` is eq. (1), with Φ sampled and linearly inter- and
   extrapolated as in Sec. 2.3;

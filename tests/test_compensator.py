@@ -1,4 +1,5 @@
-"""The compensators pinned to the paper's equations (numbers refer to ``../shared/paper``)."""
+"""The compensators pinned to the paper's equations (numbers as in *Some Improvements in
+Elastoplastic Friction Compensator*)."""
 
 import math
 
