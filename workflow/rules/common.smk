@@ -79,12 +79,10 @@ SIMS_CODE = [p for p in _code(sims) if not p.endswith(NOT_SIMULATED)]
 ANALYSIS_CODE = _code(analysis)
 #: What a configuration's claims run: the package code but the studies' own analysis and the
 #: figures (editing them must not rerun every member).
-NOT_NESTED = ("analysis/panel.py", "analysis/guidelines.py", "analysis/sweep.py", "analysis/realism.py")
+STUDY_ANALYSIS = ("analysis/panel.py", "analysis/guidelines.py", "analysis/sweep.py", "analysis/realism.py")
 CLAIMS_CODE = [
-    p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(NOT_NESTED)
+    p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(STUDY_ANALYSIS)
 ]
-#: What a guideline batch runs besides its sweeps: the sessions and the claims' analysis.
-NESTED_CODE = [*SIMS_CODE, *CLAIMS_CODE]
 
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
 #: that changing them does not rerun the sessions.
@@ -163,10 +161,10 @@ def all_logs(wildcards):
     ]
 
 
-def tables(setup, root=None):
-    """The pooled tables of a setup: Sec. 5 and Sec. 6."""
+def tables(setup):
+    """The reference's pooled tables of a setup: Sec. 5 and Sec. 6."""
     kinds = ["peaks", "summary", "ttests", "tracking", "sec6_metrics", "sec6_summary", "sec6_ttests"]
-    return expand(f"{root or RESULTS}/tables/{{setup}}_{{kind}}.csv", setup=setup, kind=kinds)
+    return expand(R("tables/{setup}_{kind}.csv"), setup=setup, kind=kinds)
 
 
 def figure(name):

@@ -11,7 +11,8 @@ GUIDELINE_BATCHES = batch_ids(config)
 #: What a batch runs: the sessions' code, the sweeps' definitions and the reduction to rows (not
 #: the tables read from them: editing those reruns no session).
 BATCH_CODE = [
-    *NESTED_CODE,
+    *SIMS_CODE,
+    *CLAIMS_CODE,
     str(Path(sims.__file__).parent / "guidelines.py"),
     str(Path(analysis.__file__).parent / "sweep.py"),
 ]
