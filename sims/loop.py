@@ -82,8 +82,8 @@ def closed_loop(
     """Run a session tick by tick; return its topics' columns (see :data:`sims.log.TOPICS`)."""
     plant, ctrl, hand, plan = session.plant, session.controller, session.hand, session.plan
     comp, na, support = ctrl.compensator, plant.n_axes, session.weight_support_n
-    rows, widths = [], None
-    append, pack = rows.append, _pack
+    flat, widths = [], None  # every tick's record, one after the other
+    extend, pack = flat.extend, _pack
     step, command, drive, sensor = comp.step, ctrl.command, hand.drive, hand.sensor
     encoder, grip, truth, apply = plant.encoder_reading, plant.grip_state, plant.truth, plant.apply
     read = session.force_sensor.read
@@ -102,11 +102,12 @@ def closed_loop(
         ua = apply(u, [d[j] + support[j] for j in range(na)])
         if widths is None:
             widths = [len(g) for g in _group(p, f, comp, fe, x, v, tr, fr, xm, ua)]
-        append(pack(p, f, comp, fe, x, v, tr, fr, xm, ua))
+        extend(pack(p, f, comp, fe, x, v, tr, fr, xm, ua))
         d_prev, v_prev = d, v
         if progress is not None and k % every == 0:
             progress.update(t)
-    return _topics(np.array(rows, dtype=float), widths, plan)
+    record = np.array(flat, dtype=float).reshape(len(plan.time_s), -1)
+    return _topics(record, widths, plan)
 
 
 def _topics(record: np.ndarray, widths: list[int], plan) -> dict[str, dict[str, np.ndarray]]:

@@ -75,6 +75,32 @@ def test_sliding_friction_lies_between_coulomb_and_static(fp, fn, extra, vs, v):
         assert fn - 1e-9 <= f.sliding_force(v) <= fn * (1 + extra) + 1e-9
 
 
+def test_the_plants_inlined_friction_is_limit_and_bias_bit_for_bit(a_params, b_params):
+    """Both plants inline AxisFriction.limit_and_bias in their substep loop (for speed): with one
+    substep a tick, the limit and bias after each tick are exactly limit_and_bias at the velocity
+    the tick started with, through breakaway and sliding, on A and on B's three links."""
+    a = SetupA(dataclasses.replace(a_params, physics_substeps=1))
+    b = SetupB(dataclasses.replace(b_params, physics_substeps=1))
+    b.reset(POSE)
+    try:
+        moved_a = moved_b = 0
+        for k in range(400):
+            v = a.end_effector_velocity_m_per_s()
+            a.advance(0.0, 0.25 * k * math.sin(0.05 * k))  # through breakaway, both ways
+            assert (a._limit, a._bias) == a._friction.limit_and_bias(v)
+            moved_a += v != 0.0
+            w = b.link_velocities_rad_per_s()
+            b.advance([0.04 * k * math.sin(0.05 * k + i) for i in range(3)], [0.0, 0.0, 0.0])
+            levels = [f.limit_and_bias(wi) for f, wi in zip(b._friction, w, strict=True)]
+            assert b._limits == [lb[0] for lb in levels]
+            assert b._bias == [lb[1] for lb in levels]
+            moved_b += w != [0.0, 0.0, 0.0]
+        assert moved_a > 100 and moved_b > 100  # the Stribeck curve was exercised
+    finally:
+        a.close()
+        b.close()
+
+
 def test_static_below_coulomb_is_refused(a_params):
     with pytest.raises(ConfigError, match=r"static_friction_positive_n: 30 is not allowed"):
         dataclasses.replace(a_params, static_friction_positive_n=30.0)

@@ -18,11 +18,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import NamedTuple
 
 from sims.compensator import FrictionLaw, PiecewiseLinear
 from sims.config import ConfigError
 
-__all__ = ["AxisFriction", "check_stiction"]
+__all__ = ["AxisFriction", "StribeckTerms", "check_stiction"]
 
 
 def check_stiction(
@@ -47,6 +48,19 @@ def check_stiction(
             f"where the breakaway level exceeds the Coulomb level ({static_key} {static:g} > "
             f"{kinetic_key} {kinetic:g})"
         )
+
+
+class StribeckTerms(NamedTuple):
+    """The constants of :meth:`AxisFriction.limit_and_bias`, for a plant's substep loop to inline:
+    F_p(v) = positive + rise_positive · g, F_n(v) likewise, g = exp(−(v/stribeck_velocity)²).
+    Without stiction the rises are 0 and the velocity is ∞ (g = 1), so that the same arithmetic
+    gives the constant levels, bit for bit."""
+
+    positive: float
+    rise_positive: float
+    negative: float
+    rise_negative: float
+    stribeck_velocity: float
 
 
 @dataclass(frozen=True)
@@ -102,6 +116,18 @@ class AxisFriction:
         else:
             fp, fn = self.positive, self.negative
         return (fp + fn) / 2, (fp - fn) / 2
+
+    def terms(self) -> StribeckTerms:
+        """The constants that :meth:`limit_and_bias` computes with (:class:`StribeckTerms`)."""
+        if not self.has_stiction:
+            return StribeckTerms(self.positive, 0.0, self.negative, 0.0, math.inf)
+        return StribeckTerms(
+            self.positive,
+            self.static_positive - self.positive,
+            self.negative,
+            self.static_negative - self.negative,
+            self.stribeck_velocity,
+        )
 
     def sliding_force(self, v: float) -> float:
         """The friction force along +x while sliding at ``v`` ≠ 0: −F_p(v) − c v or F_n(v) − c v."""

@@ -204,6 +204,7 @@ class SetupA:
     def set_friction(self, friction: AxisFriction) -> None:
         """The end-effector's friction from now on (the viscous part stays the configured one)."""
         self._friction = friction
+        self._terms = friction.terms()
         self._stiction = friction.has_stiction
         self._limit, self._bias = friction.limit_and_bias(0.0)
         self._set_limit(self._limit)
@@ -256,15 +257,20 @@ class SetupA:
             pb.stepSimulation,
             pb.TORQUE_CONTROL,
         )
-        friction, stiction, bias = self._friction, self._stiction, self._bias
+        stiction, bias, last, exp = self._stiction, self._bias, self._limit, math.exp
+        # AxisFriction.limit_and_bias inlined: the same arithmetic in the same order, so the
+        # same bits (tests/test_realism.py checks it)
+        fp0, rise_p, fn0, rise_n, vs = self._terms
         s = self._state
         for _ in range(self._substeps):
             (xm, vm, _, _), (xe, ve, _, _) = s
             if stiction:
-                limit, bias = friction.limit_and_bias(ve)
-                if limit != self._limit:
+                g = exp(-((ve / vs) ** 2))
+                hi, lo = fp0 + rise_p * g, fn0 + rise_n * g
+                limit, bias = (hi + lo) / 2, (hi - lo) / 2
+                if limit != last:
                     self._set_limit(limit)
-                    self._limit = limit
+                    last = limit
             belt = kb * (xm - xe) + cb * (vm - ve)
             setm(
                 body,
@@ -277,6 +283,7 @@ class SetupA:
             s = get(body, joints, physicsClientId=cid)
         self._state = s
         self._bias = bias
+        self._limit = last
 
     # -- accessors (of the state at the current control tick) -----------------------------------
     def motor_position_m(self) -> float:

@@ -227,6 +227,7 @@ class SetupB:
     def set_friction(self, friction: tuple[AxisFriction, ...]) -> None:
         """Each link's friction from now on."""
         self._friction = friction
+        self._terms = tuple(f.terms() for f in friction)
         self._stiction = any(f.has_stiction for f in friction)
         levels = [f.limit_and_bias(0.0) for f in friction]
         self._limits = [lb[0] for lb in levels]
@@ -306,11 +307,20 @@ class SetupB:
             pb.applyExternalForce,
             pb.stepSimulation,
         )
-        torque, world = pb.TORQUE_CONTROL, pb.WORLD_FRAME
+        torque, vel, world, still = (
+            pb.TORQUE_CONTROL,
+            pb.VELOCITY_CONTROL,
+            pb.WORLD_FRAME,
+            [0.0] * 3,
+        )
         grip_at = self._grip_position
         force = tuple(grip_force_n)
-        friction, stiction = self._friction, self._stiction
+        stiction, exp = self._stiction, math.exp
+        # limit_and_bias of each link's friction, inlined (2 M calls a session): the same
+        # arithmetic in the same order, so the same bits (tests/test_realism.py checks it)
+        (p0, e0, n0, f0, s0), (p1, e1, n1, f1, s1), (p2, e2, n2, f2, s2) = self._terms
         b0, b1, b2 = self._bias
+        L0, L1, L2 = self._limits
         s = self._state
         for _ in range(self._substeps):
             (
@@ -322,14 +332,19 @@ class SetupB:
                 (r2, v2, _, _),
             ) = s
             if stiction:
-                (l0, b0), (l1, b1), (l2, b2) = (
-                    friction[0].limit_and_bias(w0),
-                    friction[1].limit_and_bias(w1),
-                    friction[2].limit_and_bias(w2),
-                )
-                if [l0, l1, l2] != self._limits:
-                    self._limits = [l0, l1, l2]
-                    self._set_limits(self._limits)
+                g = exp(-((w0 / s0) ** 2))
+                hi, lo = p0 + e0 * g, n0 + f0 * g
+                l0, b0 = (hi + lo) / 2, (hi - lo) / 2
+                g = exp(-((w1 / s1) ** 2))
+                hi, lo = p1 + e1 * g, n1 + f1 * g
+                l1, b1 = (hi + lo) / 2, (hi - lo) / 2
+                g = exp(-((w2 / s2) ** 2))
+                hi, lo = p2 + e2 * g, n2 + f2 * g
+                l2, b2 = (hi + lo) / 2, (hi - lo) / 2
+                if l0 != L0 or l1 != L1 or l2 != L2:
+                    L0, L1, L2 = l0, l1, l2
+                    setm(body, LINK_JOINTS, vel, targetVelocities=still, forces=[l0, l1, l2],
+                         physicsClientId=cid)  # fmt: skip
             t0 = k0 * (r0 - q0) + c0 * (v0 - w0)
             t1 = k1 * (r1 - q1) + c1 * (v1 - w1)
             t2 = k2 * (r2 - q2) + c2 * (v2 - w2)
@@ -345,6 +360,7 @@ class SetupB:
             s = get(body, joints, physicsClientId=cid)
         self._state = s
         self._bias = [b0, b1, b2]
+        self._limits = [L0, L1, L2]
         self._grip = None
 
     # -- accessors (of the state at the current control tick) -------------------------------------
