@@ -286,29 +286,33 @@ class AlgFC:
             self.alpha = alpha
         T = self.time_step_s
         sin_wt = math.sin(self._omega * t)
+        # the state and the constants as locals (this runs every tick for every joint)
+        q, f_m, f_d, f_phi, static_ = self.q, self.f_m, self.f_d, self.f_phi, self.static
+        ks, fps, fns, phis = self._k, self._fp, self._fn, self._phi
+        amps, offs, isfinite = self._dither_amp, self._dither_off, math.isfinite
         out = []
         for i in range(self.n_joints):
             pk = p[i]
-            if not math.isfinite(pk):
+            if not isfinite(pk):
                 raise ValueError(
                     f"p[{i}] = {pk!r} is not allowed: the encoder position must be finite"
                 )
-            k = self._k[i]
-            q_prev = self.q[i]
+            k = ks[i]
+            q_prev = q[i]
             fm_star = k * (pk - q_prev) / (1.0 + T * alpha[i])  # (22b)
-            fp, fn = self._fp[i], self._fn[i]
+            fp, fn = fps[i], fns[i]
             # (22c)-(22d): f_m = K(p_k - q_k) equals the gsat value exactly; it is taken from gsat
             # rather than recomputed from q_k so that rounding cannot move it off ±F.
-            fm = gsat(-fn, fm_star, fp)
+            fm = fp if fm_star > fp else -fn if fm_star < -fn else fm_star  # gsat(-fn, ·, fp)
             qk = pk - fm / k
             static = -fn < fm < fp  # (22e), as in the reading notes
-            fd = self._dither_amp[i] * sin_wt + self._dither_off[i] if static else 0.0  # (22f/h)
-            fphi = self._phi[i]((qk - q_prev) / T)  # the Φ term of (22j)
-            self.q[i] = qk
-            self.f_m[i] = fm
-            self.f_d[i] = fd
-            self.f_phi[i] = fphi
-            self.static[i] = static
+            fd = amps[i] * sin_wt + offs[i] if static else 0.0  # (22f/h)
+            fphi = phis[i]((qk - q_prev) / T)  # the Φ term of (22j)
+            q[i] = qk
+            f_m[i] = fm
+            f_d[i] = fd
+            f_phi[i] = fphi
+            static_[i] = static
             out.append(fm + fd + fphi)  # (22j)
         return out
 
@@ -432,15 +436,16 @@ class AlgFC2:
         """One step of (23): update w and α from the encoder velocity, then run algFC."""
         T = self.time_step_s
         rw = self._rate_w
+        ws, alpha, p_prev, v_w = self.w, self.alpha, self._p_prev, self._v_w
         for i in range(self.n_joints):
-            if abs((p[i] - self._p_prev[i]) / T) > self._v_w[i]:  # (23b)
-                w = min(self.w[i] + rw, 1.0)  # (23c), read as in the notes
+            if abs((p[i] - p_prev[i]) / T) > v_w[i]:  # (23b)
+                w = min(ws[i] + rw, 1.0)  # (23c), read as in the notes
             else:
-                w = max(self.w[i] - rw, 0.0)  # (23e), read as in the notes
-            self.w[i] = w
-            self.alpha[i] = (1.0 - w) * self._alpha_n[i] + w * self._alpha_h[i]  # (23g)
-            self._p_prev[i] = p[i]
-        return self.inner.step(p, t, self.alpha)  # (23h)
+                w = max(ws[i] - rw, 0.0)  # (23e), read as in the notes
+            ws[i] = w
+            alpha[i] = (1.0 - w) * self._alpha_n[i] + w * self._alpha_h[i]  # (23g)
+            p_prev[i] = p[i]
+        return self.inner.step(p, t, alpha)  # (23h)
 
     # The parts of the last output, as AlgFC exposes them.
     q = property(lambda self: self.inner.q)

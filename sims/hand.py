@@ -270,16 +270,17 @@ class Experimenter:
         """The drive force at tick ``k`` given the grip's position ``x`` and velocity ``v``."""
         xp, vp, ff = self._x[k], self._v[k], self._ff[k]
         kh, bh, kv_dt = self._kh[k], self._bh[k], self._kv_dt[k]
+        correction, leak = self.correction_n, self._leak
         out = []
         for j in range(self._dim):
             e = xp[j] - x[j]
-            fv = self.correction_n[j]
+            fv = correction[j]
             # Anti-windup: push harder while behind the plan; once past it (or relaxed, kv_dt = 0),
             # the extra push is released with τ_v rather than wound back by the opposite error.
             if fv * e < 0.0 or kv_dt == 0.0:
-                fv *= self._leak
+                fv *= leak
             fv += kv_dt * e
-            self.correction_n[j] = fv
+            correction[j] = fv
             out.append(ff[j] + kh * e + bh * (vp[j] - v[j]) + fv)
         return out
 

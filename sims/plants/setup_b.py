@@ -391,7 +391,8 @@ class SetupB:
 
     def encoder_rad(self) -> list[float]:
         """What the controller sees: the rotors' angles floored to whole counts, link side."""
-        return [math.floor(s[0] / r) * r for s, r in zip(self._state[3:], self._res, strict=True)]
+        s, (e0, e1, e2), floor = self._state, self._res, math.floor
+        return [floor(s[3][0] / e0) * e0, floor(s[4][0] / e1) * e1, floor(s[5][0] / e2) * e2]
 
     def spring_torque_nm(self) -> list[float]:
         """The harmonic drives' torques K (θ_m/N − q) + c (ω_m/N − q̇), on the links."""
