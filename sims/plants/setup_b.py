@@ -301,18 +301,10 @@ class SetupB:
         k0, k1, k2 = self._k
         c0, c1, c2 = self._c
         u0, u1, u2 = motor_torque_nm
-        get, setm, push, step = (
-            pb.getJointStates,
-            pb.setJointMotorControlArray,
-            pb.applyExternalForce,
-            pb.stepSimulation,
-        )
-        torque, vel, world, still = (
-            pb.TORQUE_CONTROL,
-            pb.VELOCITY_CONTROL,
-            pb.WORLD_FRAME,
-            [0.0] * 3,
-        )
+        get, setm, push = pb.getJointStates, pb.setJointMotorControlArray, pb.applyExternalForce
+        step = pb.stepSimulation
+        torque, vel, world = pb.TORQUE_CONTROL, pb.VELOCITY_CONTROL, pb.WORLD_FRAME
+        still = [0.0] * 3
         grip_at = self._grip_position
         force = tuple(grip_force_n)
         stiction, exp = self._stiction, math.exp
@@ -323,14 +315,8 @@ class SetupB:
         L0, L1, L2 = self._limits
         s = self._state
         for _ in range(self._substeps):
-            (
-                (q0, w0, _, _),
-                (q1, w1, _, _),
-                (q2, w2, _, _),
-                (r0, v0, _, _),
-                (r1, v1, _, _),
-                (r2, v2, _, _),
-            ) = s
+            (q0, w0, _, _), (q1, w1, _, _), (q2, w2, _, _) = s[:3]
+            (r0, v0, _, _), (r1, v1, _, _), (r2, v2, _, _) = s[3:]
             if stiction:
                 g = exp(-((w0 / s0) ** 2))
                 hi, lo = p0 + e0 * g, n0 + f0 * g
