@@ -47,7 +47,8 @@ import sys
 
 from snakemake.utils import min_version, validate
 
-from sims.config import ConfigError
+from sims.errors import UserError
+from sims.files import check_workflow_paths, remove_stale_temporaries
 from sims.studies import check_workflow_config
 
 min_version("9.0")
@@ -57,16 +58,25 @@ configfile: "workflow/config/default.yaml"
 
 
 # A bad config is refused here, before any job, in one line naming the key (sims.config), and so
-# is a panel whose ranges are bad or whose members the simulation cannot run (sims.panel).
+# is a panel whose ranges are bad or whose members the simulation cannot run (sims.panel), a
+# results_dir that cannot be written and an interpreter path that Snakemake cannot run (sims.files).
 try:
     check_workflow_config(config)
-except ConfigError as error:
+    check_workflow_paths(config.get("results_dir", "results"))
+except UserError as error:
     print(f"error: {error}", file=sys.stderr)
     sys.exit(2)
 validate(config, "workflow/schemas/config.schema.yaml")  # fills the schema's defaults
 
 
 report: "workflow/report/workflow.rst"
+
+
+onstart:
+    # What a process killed outright (kill -9) left half-written: never taken for a result, and
+    # removed here, under the workflow's lock, rather than only when that output is next written.
+    for stale in remove_stale_temporaries(config.get("results_dir", "results")):
+        print(f"removed the stale temporary {stale}", file=sys.stderr)
 
 
 include: "workflow/rules/common.smk"

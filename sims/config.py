@@ -43,6 +43,15 @@ def _load_yaml(path: Path) -> Any:
             return yaml.load(f, Loader=_LOADER)
     except FileNotFoundError:
         raise ConfigError(f"config file {path} does not exist") from None
+    except IsADirectoryError:
+        raise ConfigError(f"config file {path} is a directory") from None
+    except UnicodeDecodeError as e:
+        raise ConfigError(f"config file {path} is not UTF-8 text ({e.reason})") from None
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f" at line {mark.line + 1}, column {mark.column + 1}" if mark else ""
+        problem = getattr(e, "problem", None) or str(e).splitlines()[0]
+        raise ConfigError(f"config file {path} is not valid YAML{where}: {problem}") from None
 
 
 def _non_finite(node: Any, path: str = "") -> tuple[str, float] | None:
@@ -85,9 +94,9 @@ def _session_checks(config: Mapping) -> None:
         )
 
 
-def _analysis_checks(config: Mapping) -> None:
-    """What the workflow's analysis needs beyond the sessions: windows inside the beat and the
-    hold, and the figures' windows inside the sessions."""
+def _window_checks(config: Mapping) -> None:
+    """The analysis windows inside the beat and the hold. Checked for a single session too:
+    its log's ``/config`` carries the window that an analysis of it reads."""
     exp, hand, sec6 = config["experiment"], config["hand"], config.get("sec6", {})
     beat_s = 1.0 / hand["metronome_hz"]
     window_s = exp.get("window_s", 1.5)
@@ -105,6 +114,11 @@ def _analysis_checks(config: Mapping) -> None:
             f"config key experiment.window_s: {window_s} is not allowed: it must be shorter than "
             f"sec6.movement_period_s = {period_s} (the hold follows the window)"
         )
+
+
+def _analysis_checks(config: Mapping) -> None:
+    """What the workflow's figures need beyond the sessions: their windows inside the sessions."""
+    exp, sec6 = config["experiment"], config.get("sec6", {})
     n_cycles, n_moves = exp["n_cycles"], sec6.get("n_movements", 10)
     figures = config.get("figures", {})
     for key, per_window, total in (
@@ -157,23 +171,39 @@ def _validator() -> jsonschema.Draft202012Validator:
     return jsonschema.Draft202012Validator(_load_yaml(SCHEMA))
 
 
+#: The schema's patterns said in words, for the message that refuses a value.
+PATTERNS_IN_WORDS = {
+    "results_dir": (
+        "a relative path of ASCII letters, digits and _ . - / that does not start with - or / "
+        "(it becomes part of every output's path in the workflow's rules and shell commands)"
+    ),
+}
+
+
 def validate(config: Mapping, workflow: bool = False) -> None:
     """Raise :class:`ConfigError` naming the first offending key, its value and what is allowed.
 
     Checks the schema, then what it cannot: NaN and infinite numbers (JSON Schema's bounds are
     false for NaN, so it lets them through), the keys' relations in a session and whether the
-    physics step can represent the plants (:mod:`sims.regime`); with ``workflow``, also what the
-    workflow's analysis and figures need (:func:`_analysis_checks`).
+    physics step can represent the plants (:mod:`sims.regime`), the analysis windows
+    (:func:`_window_checks`); with ``workflow``, also what the workflow's figures need
+    (:func:`_analysis_checks`).
     """
     errors = sorted(_validator().iter_errors(config), key=lambda e: list(e.absolute_path))
     if errors:
         e = errors[0]
         key = ".".join(str(p) for p in e.absolute_path) or "(top level)"
+        if e.validator == "pattern" and key in PATTERNS_IN_WORDS:
+            raise ConfigError(
+                f"config key {key}: {e.instance!r} is not allowed: it must be "
+                f"{PATTERNS_IN_WORDS[key]}"
+            )
         raise ConfigError(f"config key {key}: {e.message}")
     found = _non_finite(config)
     if found:
         raise ConfigError(f"config key {found[0]}: {found[1]} is not allowed: it must be finite")
     _session_checks(config)
+    _window_checks(config)
     if workflow:
         _analysis_checks(config)
     from sims.regime import RegimeError, check_config

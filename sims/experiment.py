@@ -93,7 +93,9 @@ def check_run_arguments(setup: str, case: str, seed: int, experiment: str) -> No
     if case not in CASES:
         raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}")
     if not (isinstance(seed, int) and not isinstance(seed, bool) and 0 <= seed < 2**63):
-        raise ConfigError(f"seed = {seed!r} is not allowed: it must be an integer ≥ 0")
+        raise ConfigError(
+            f"seed = {seed!r} is not allowed: it must be an integer with 0 ≤ seed < 2**63"
+        )
 
 
 def _read_friction(path: str | Path, setup: str) -> tuple[FrictionLaw, ...]:

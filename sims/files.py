@@ -4,7 +4,8 @@ Every file the package or the workflow writes (MCAP, JSON, CSV, Markdown, PNG, P
 :func:`atomic_path`: the content is written to a temporary file ``.<name>.<random>.tmp`` beside the
 output and renamed onto it only when complete, so an interrupted run leaves no half-written
 output. A temporary left by a process killed outright (SIGKILL cannot be caught) is removed the
-next time the same output is written; SIGTERM (what Snakemake and SLURM send) is turned into an
+next time the same output is written, and every one under the results folder when the workflow
+starts (:func:`remove_stale_temporaries`); SIGTERM (what Snakemake and SLURM send) is turned into an
 ordinary exit by :func:`exit_on_sigterm`, so the temporary is removed at once.
 """
 
@@ -24,7 +25,9 @@ __all__ = [
     "OutputError",
     "atomic_path",
     "check_output_path",
+    "check_workflow_paths",
     "exit_on_sigterm",
+    "remove_stale_temporaries",
     "start_job",
     "write_csv",
     "write_text",
@@ -47,7 +50,14 @@ def check_output_path(path: str | os.PathLike, what: str = "--out") -> Path:
     out = Path(text)
     if out.is_dir():
         raise OutputError(f"{what} = {text!r} is a directory; give a file name inside it")
-    folder = out.parent
+    _check_writable_folder(out.parent, what, text)
+    return out
+
+
+def _check_writable_folder(folder: Path, what: str, text: str) -> None:
+    """:class:`OutputError` unless ``folder`` is a writable directory or can be created."""
+    if folder.exists() and not folder.is_dir():
+        raise OutputError(f"{what} = {text!r} cannot be written: {folder} is not a directory")
     while not folder.exists():
         folder = folder.parent
     if not folder.is_dir():
@@ -60,13 +70,46 @@ def check_output_path(path: str | os.PathLike, what: str = "--out") -> Path:
         raise OutputError(
             f"{what} = {text!r} cannot be written: {folder}: {e.strerror or e}"
         ) from None
-    return out
+
+
+def check_workflow_paths(results_dir: str, python: str | None = None) -> None:
+    """What the workflow checks of its paths before any job; :class:`OutputError` otherwise.
+
+    - The Python interpreter's path (default ``sys.executable``) has no whitespace: Snakemake
+      9.27.1 starts every ``script:`` job as the shell command ``<python> '<script>'``, the
+      interpreter unquoted (snakemake/script/__init__.py), so a clone whose ``.venv`` sits under
+      a path with a space fails every job with exit 127. (The working directory and the script
+      paths may hold spaces and any Unicode: they are quoted.)
+    - ``results_dir`` can be written (a read-only file system, a file in the way), found here
+      rather than by the first job.
+    """
+    python = sys.executable if python is None else python
+    if any(c.isspace() for c in python):
+        raise OutputError(
+            f"the Python interpreter's path {python!r} contains whitespace, which Snakemake's "
+            "script jobs cannot run (they start it unquoted in a shell, exit 127): clone into a "
+            "path without spaces, or put the environment elsewhere (UV_PROJECT_ENVIRONMENT)"
+        )
+    _check_writable_folder(Path(results_dir), "config key results_dir", results_dir)
 
 
 def _remove_stale(path: Path) -> None:
     for stale in path.parent.glob(f".{path.name}.*.tmp"):
         with contextlib.suppress(OSError):
             stale.unlink()
+
+
+def remove_stale_temporaries(root: str | os.PathLike) -> list[Path]:
+    """Remove every temporary of :func:`atomic_path` (``.<name>.<random>.tmp``) below ``root``:
+    what processes killed outright left. Call it only where no other writer can be running (the
+    workflow does at its start, under its lock). Returns the paths removed."""
+    removed = []
+    for stale in Path(root).rglob(".*.tmp"):
+        if stale.is_file():
+            with contextlib.suppress(OSError):
+                stale.unlink()
+                removed.append(stale)
+    return removed
 
 
 @contextlib.contextmanager

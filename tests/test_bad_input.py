@@ -59,6 +59,10 @@ CLI_CASES = [
     ("experiment-unknown", [*_run_args(), "--experiment", "sec7"], "sec7"),
     ("seed-negative", [*_run_args(), "--seed", "-1"], "seed = -1"),
     ("seed-not-a-number", [*_run_args(), "--seed", "one"], "--seed"),
+    ("seed-too-large", [*_run_args(), "--seed", str(2**63)], "seed < 2**63"),
+    ("window-beyond-beat", _set("experiment.window_s=5"), "experiment.window_s"),
+    ("window-beyond-hold", _set("experiment.window_s=1.4", "sec6.movement_period_s=1.2"),
+     "experiment.window_s"),
     ("out-empty", _run_args(out=""), "--out = ''"),
     ("out-a-directory", _run_args(out="."), "is a directory"),
     ("out-unwritable", _run_args(out="/proc/x.mcap"), "cannot be written"),
@@ -119,6 +123,42 @@ def test_cli_refuses_in_one_line(tmp_path, capsys, argv, named):
     assert named in err
     assert left == []  # nothing written, not even a folder
     assert time.perf_counter() - t0 < 5  # refused up front, not after a simulation
+
+
+CONFIG_FILE_CASES = [
+    ("corrupt", "a: [1, 2\nb: {", "not valid YAML at line 2"),
+    ("tab-indented", "experiment:\n\tn_cycles: 3\n", "not valid YAML"),
+    ("binary", b"\xff\xfe\x00", "not UTF-8"),
+    ("empty", "", "does not hold a mapping"),
+    ("a-list", "[1, 2]", "does not hold a mapping"),
+    ("directory", None, "is a directory"),
+]
+
+
+@pytest.mark.parametrize(
+    ("content", "named"), [c[1:] for c in CONFIG_FILE_CASES], ids=[c[0] for c in CONFIG_FILE_CASES]
+)
+def test_a_bad_config_file_is_named_in_one_line(tmp_path, capsys, content, named):
+    path = tmp_path / "conf" / "my config.yaml"
+    path.parent.mkdir()
+    if content is None:
+        path.mkdir()
+    elif isinstance(content, bytes):
+        path.write_bytes(content)
+    else:
+        path.write_text(content)
+    status, err, left = _run(tmp_path, [*_run_args(), "--config", str(path)], capsys)
+    assert status == 2, err
+    assert err.startswith("error: config file ") and err.count("\n") == 1, err
+    assert named in err and str(path) in err
+    assert left == ["conf", "my config.yaml"]
+
+
+def test_out_may_hold_spaces_and_unicode(tmp_path, capsys):
+    """--out is a Python path throughout (no shell): spaces and non-ASCII work."""
+    status, err, left = _run(tmp_path, _run_args(case="NC", out="a b/ünï cödé.mcap"), capsys)
+    assert status == 0, err
+    assert left == ["a b", "ünï cödé.mcap"]
 
 
 def _friction(tmp_path, content) -> str:
@@ -189,6 +229,8 @@ WORKFLOW_CASES = [
     ("figure-beyond-session", ["figures={fig06_first_window: 100}"], "figures.fig06_first_window"),
     ("period-nan", ["control_period_s=.nan"], "control_period_s"),
     ("results-dir", ["results_dir=/"], "results_dir"),
+    ("results-dir-space", ["results_dir=my results"], "results_dir: 'my results' is not allowed"),
+    ("results-dir-unicode", ["results_dir=résultats"], "a relative path of ASCII letters"),
     ("panel-empty", ["panel={members: 0}"], "panel.members"),
     (
         "panel-range-empty",
@@ -250,6 +292,36 @@ def test_the_workflow_refuses_a_bad_config_before_any_job(config, named):
     assert done.returncode == 2, done.stderr[-1500:]
     errors = [line for line in done.stderr.splitlines() if line.startswith("error: ")]
     assert len(errors) == 1 and named in errors[0], done.stderr[-1500:]
+
+
+def test_an_unwritable_results_dir_is_refused_before_any_job(tmp_path):
+    from sims.files import OutputError, check_workflow_paths
+
+    (tmp_path / "a-file").write_text("")
+    for results_dir, named in (
+        (os.path.relpath("/proc/no/results", Path.cwd()), "cannot be written"),  # read-only
+        (os.path.relpath(tmp_path / "a-file" / "results", Path.cwd()), "is not a directory"),
+    ):
+        with pytest.raises(
+            OutputError, match=f"config key results_dir = '{re.escape(results_dir)}"
+        ):
+            check_workflow_paths(results_dir)
+        with pytest.raises(OutputError, match=named):
+            check_workflow_paths(results_dir)
+    check_workflow_paths(os.path.relpath(tmp_path / "new" / "results", Path.cwd()))  # creatable
+
+
+def test_an_interpreter_path_with_a_space_is_refused_in_one_line(tmp_path):
+    """Snakemake 9.27.1 starts a script job as ``<python> '<script>'`` with the interpreter
+    unquoted: a clone whose .venv sits under a path with a space would fail every job with exit
+    127. The workflow says so before any job (here through a link to this interpreter)."""
+    (tmp_path / "my env").symlink_to(sys.prefix, target_is_directory=True)
+    python = tmp_path / "my env" / Path(sys.executable).relative_to(sys.prefix)
+    cmd = [str(python), "-m", "snakemake", "-n", "--cores", "1", "paper"]
+    done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
+    assert done.returncode == 2, done.stderr[-1500:]
+    errors = [line for line in done.stderr.splitlines() if line.startswith("error: ")]
+    assert len(errors) == 1 and "contains whitespace" in errors[0], done.stderr[-1500:]
 
 
 def test_seeds_typed_on_the_command_line_are_accepted():

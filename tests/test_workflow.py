@@ -24,6 +24,10 @@ def smoke_work(tmp_path_factory):
     work = tmp_path_factory.mktemp("workflow")
     env = copy_project(work)
     smoke, run = smoke_elsewhere(work)
+    # what a process killed outright would have left: removed when the workflow starts
+    stale = run / "results-smoke" / "runs" / "A" / "sec5" / "NC" / ".seed0.mcap.k9x2.tmp"
+    stale.parent.mkdir(parents=True)
+    stale.write_bytes(b"half a log")
     for extra in ([], ["guidelines"], ["--report", "results-smoke/report.html"]):
         # a target before --configfile, which takes every word after it
         cmd = [*smoke[:3], *extra, *smoke[3:], "-q", "rules"]
@@ -37,6 +41,12 @@ def smoke(smoke_work):
     _, run, _ = smoke_work
     assert not (run / "results").exists()  # the smoke run never writes over the full run's
     return run / "results-smoke"
+
+
+@workflow
+def test_a_stale_temporary_is_removed_when_the_workflow_starts(smoke):
+    assert not (smoke / "runs" / "A" / "sec5" / "NC" / ".seed0.mcap.k9x2.tmp").exists()
+    assert (smoke / "runs" / "A" / "sec5" / "NC" / "seed0.mcap").exists()
 
 
 @workflow
