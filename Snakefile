@@ -48,7 +48,11 @@ import sys
 from snakemake.utils import min_version, validate
 
 from sims.errors import UserError
-from sims.files import check_workflow_paths, remove_stale_temporaries
+from sims.files import (
+    check_workflow_paths,
+    remove_stale_temporaries,
+    stop_workflow_cleanly_on_signals,
+)
 from sims.studies import check_workflow_config
 
 min_version("9.0")
@@ -77,6 +81,8 @@ onstart:
     # removed here, under the workflow's lock, rather than only when that output is next written.
     for stale in remove_stale_temporaries(config.get("results_dir", "results")):
         print(f"removed the stale temporary {stale}", file=sys.stderr)
+    # SIGTERM and Ctrl-C end the run without the deadlock of Snakemake 9.27.1's own handler.
+    stop_workflow_cleanly_on_signals(workflow.scheduler)
 
 
 include: "workflow/rules/common.smk"

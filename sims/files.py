@@ -16,6 +16,7 @@ import os
 import signal
 import sys
 import tempfile
+import threading
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -29,6 +30,7 @@ __all__ = [
     "exit_on_sigterm",
     "remove_stale_temporaries",
     "start_job",
+    "stop_workflow_cleanly_on_signals",
     "write_csv",
     "write_text",
 ]
@@ -176,3 +178,33 @@ def start_job(log_path: str | os.PathLike) -> None:
             default(kind, value, tb)
 
     sys.excepthook = hook
+
+
+def stop_workflow_cleanly_on_signals(scheduler) -> None:
+    """In the Snakefile's ``onstart``, with ``workflow.scheduler``: SIGTERM and SIGINT (Ctrl-C)
+    stop the run as Snakemake's graceful exit does (no new job; the running ones end; the
+    outputs of those that fail are removed; exit status 1), from a thread, so that the signal
+    never waits for a lock its own thread holds.
+
+    Snakemake 9.27.1's SIGTERM handler takes the scheduler's lock, which the main loop holds
+    while it books finished jobs: a SIGTERM arriving then deadlocks it for good (13 of 20
+    trials of a 400-job Snakefile hung, 0 of 20 with this handler; tests/test_interruptions.py).
+    Its Ctrl-C, a KeyboardInterrupt wherever the main thread is, can leave a finished output
+    marked incomplete (the next run then asks for --rerun-incomplete). A job's own processes get
+    Ctrl-C from the terminal, or SIGTERM from SLURM, themselves: they exit at once, removing
+    their temporaries. A second signal stops at once (Snakemake's KeyboardInterrupt).
+    """
+
+    def handler(signum, frame):
+        name = signal.Signals(signum).name
+        print(
+            f"\n{name}: no new jobs; ending when the running ones end "
+            "(a second signal stops at once; rerun the same command to finish)",
+            file=sys.stderr,
+        )
+        for s in (signal.SIGTERM, signal.SIGINT):
+            signal.signal(s, signal.default_int_handler)
+        threading.Thread(target=scheduler.exit_gracefully, daemon=True).start()
+
+    for s in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(s, handler)

@@ -184,17 +184,24 @@ def sample(ids: list[str], seed: int, budget_s: float, cost_s: Mapping[str, floa
 def expected_runs_to_cover(n: int, k: int) -> float:
     """The expected number of runs, each rechecking ``k`` of ``n`` configurations drawn afresh
     (uniformly, without replacement within a run), until every one has been rechecked at least
-    once: Σ_{j≥0} P(not all seen after j runs), by inclusion–exclusion over the unseen ones."""
+    once.
+
+    A Markov chain on the number m already rechecked: a run adds i new ones with the
+    hypergeometric probability C(n−m, i) C(m, k−i) / C(n, k), so E[m] = (1 + Σ_{i≥1} P(i | m)
+    E[m+i]) / (1 − P(0 | m)) with E[n] = 0 (exact integer binomials, one division each: stable
+    for any n, where inclusion–exclusion over the unseen ones cancels catastrophically).
+    """
     from math import comb
 
     if not 0 < k <= n:
         raise ValueError(f"k = {k} must be in 1 … n = {n}")
-    total, j = 0.0, 0
-    while True:
-        p_all = sum(
-            (-1) ** u * comb(n, u) * (comb(n - u, k) / comb(n, k)) ** j for u in range(n + 1)
+    draws = comb(n, k)
+    expected = [0.0] * (n + 1)
+    for m in range(n - 1, -1, -1):
+        stay = comb(m, k) / draws
+        moves = sum(
+            comb(n - m, i) * comb(m, k - i) / draws * expected[m + i]
+            for i in range(1, min(k, n - m) + 1)
         )
-        if 1.0 - p_all < 1e-12:
-            return total
-        total += 1.0 - p_all
-        j += 1
+        expected[m] = (1.0 + moves) / (1.0 - stay)
+    return expected[0]

@@ -87,5 +87,10 @@ def test_expected_runs_to_cover_known_answers():
     assert expected_runs_to_cover(3, 1) == pytest.approx(5.5)
     assert expected_runs_to_cover(2, 1) == pytest.approx(3.0)
     assert expected_runs_to_cover(16, 4) > expected_runs_to_cover(16, 8) > 1
+    # the committed configurations' count (236): inclusion–exclusion gave 0.0 here (cancellation)
+    harmonic = sum(1.0 / i for i in range(1, 237))
+    assert expected_runs_to_cover(236, 1) == pytest.approx(236 * harmonic, rel=1e-9)
+    # n = 16, k = 7: the inclusion–exclusion sum (still accurate at this n) gave 6.55403426663
+    assert expected_runs_to_cover(16, 7) == pytest.approx(6.55403426663, rel=1e-10)
     with pytest.raises(ValueError, match="k = 0"):
         expected_runs_to_cover(4, 0)
