@@ -27,7 +27,7 @@ from pathlib import Path
 
 from sims.config import load
 from sims.guidelines import SWEEPS, batch_points
-from sims.studies import expected_runs_to_cover, outcome_path, sample, study_ids
+from sims.studies import coverage_by_sampling, outcome_path, sample, study_ids
 
 #: Job-seconds of one panel member's or realism variant's configuration on this kind of machine
 #: (measured: panel member 3 regenerated alone, 189 s user + 9 s system), to size the sample.
@@ -127,11 +127,18 @@ def main() -> None:
         parser.error(f"--include {unknown[0]}: not a committed configuration (e.g. {ids[0]})")
     chosen = sample(ids, _commit_seed(), args.budget_s * cores, costs)
     chosen += [i for i in args.include if i not in chosen]
-    runs = expected_runs_to_cover(len(ids), len(chosen))
+    runs, share = coverage_by_sampling(ids, args.budget_s * cores, costs)
+    by_study = {}
+    for i, p in share.items():
+        by_study.setdefault(i.split("/")[0], []).append(p)
+    shares = ", ".join(
+        f"a {study} configuration in 1 of {1 / (sum(ps) / len(ps)):.1f} runs"
+        for study, ps in by_study.items()
+    )
     print(
         f"studies: rechecking {len(chosen)} of {len(ids)} committed configurations "
-        f"({', '.join(chosen)}); at this size of sample every one is rechecked after "
-        f"{runs:.1f} runs on average"
+        f"({', '.join(chosen)}); at this budget every one is rechecked after {runs:.1f} runs "
+        f"on average ({shares}; sims.studies.coverage_by_sampling)"
     )
     start = time.perf_counter()
     differing = _regenerate([root / outcome_path(i) for i in chosen], [])

@@ -40,6 +40,7 @@ __all__ = [
     "check_workflow_config",
     "configuration",
     "configurations",
+    "coverage_by_sampling",
     "expected_runs_to_cover",
     "guideline_ids",
     "id_pattern",
@@ -205,3 +206,36 @@ def expected_runs_to_cover(n: int, k: int) -> float:
         )
         expected[m] = (1.0 + moves) / (1.0 - stay)
     return expected[0]
+
+
+def coverage_by_sampling(
+    ids: list[str],
+    budget_s: float,
+    cost_s: Mapping[str, float],
+    n_sequences: int = 200,
+    seed: int = 0,
+) -> tuple[float, dict[str, float]]:
+    """How :func:`sample` covers ``ids`` over many CI runs at one budget, by Monte Carlo (its
+    greedy fill takes the cheap configurations more often than the dear ones, so
+    :func:`expected_runs_to_cover`'s uniform draw would flatter the dear ones).
+
+    Returns the mean number of runs, each drawn from a fresh seed, until every id has been
+    rechecked at least once (over ``n_sequences`` sequences of runs), and each id's share of
+    runs that recheck it.
+    """
+    import random
+
+    rng = random.Random(seed)
+    counts = dict.fromkeys(ids, 0)
+    total_runs, lengths = 0, []
+    for _ in range(n_sequences):
+        unseen, runs = set(ids), 0
+        while unseen:
+            chosen = sample(ids, rng.getrandbits(60), budget_s, cost_s)
+            unseen.difference_update(chosen)
+            for i in chosen:
+                counts[i] += 1
+            runs += 1
+        lengths.append(runs)
+        total_runs += runs
+    return sum(lengths) / n_sequences, {i: counts[i] / total_runs for i in ids}

@@ -2,9 +2,10 @@
 state from which the same command finishes with the results of an uninterrupted run, byte for
 byte. Behind the marker ``workflow`` (each case runs the workflow twice).
 
-The workflow: Setup A's Sec. 5 tables on the smoke config (the identification, five sessions,
-their peaks and the statistics; about 9 s on 2 cores). A moment is a job of a rule seen started
-in Snakemake's output; SIGTERM goes to Snakemake alone (as a scheduler sends it), Ctrl-C to the
+The workflow: Setup A's Sec. 5 tables on the smoke config, for the reference configuration and
+for the smoke panel's member 1 (each: the identification, five sessions, their peaks and the
+statistics). A moment is a job of a rule seen started in Snakemake's output (``simulate_study``:
+a session of the member); SIGTERM goes to Snakemake alone (as a scheduler sends it), Ctrl-C to the
 whole process group (as a terminal sends it).
 """
 
@@ -22,8 +23,10 @@ from conftest import copy_project
 
 pytestmark = pytest.mark.workflow
 
-TARGET = "results-smoke/tables/A_summary.csv"
-SMOKE = [sys.executable, "-m", "snakemake", TARGET, "--cores", "2"]
+#: Setup A's Sec. 5 tables of the reference and of the smoke panel's drawn member 1 (a study's
+#: configuration, whose session logs are temporary).
+TARGETS = ["results-smoke/tables/A_summary.csv", "results-smoke/panel/m01/tables/A_summary.csv"]
+SMOKE = [sys.executable, "-m", "snakemake", *TARGETS, "--cores", "2"]
 SMOKE += ["--configfile", "workflow/config/smoke.yaml"]
 
 
@@ -77,7 +80,7 @@ def _interrupt(work: Path, env: dict, sig: signal.Signals, rule: str, group: boo
     return proc.returncode
 
 
-@pytest.mark.parametrize("rule", ["simulate", "peaks", "stats"])
+@pytest.mark.parametrize("rule", ["simulate", "peaks", "stats", "simulate_study"])
 @pytest.mark.parametrize(
     ("sig", "group"), [(signal.SIGTERM, False), (signal.SIGINT, True)], ids=["SIGTERM", "Ctrl-C"]
 )

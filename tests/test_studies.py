@@ -13,6 +13,7 @@ from sims.realism import VARIANTS, variant_config
 from sims.studies import (
     ALIASES,
     configurations,
+    coverage_by_sampling,
     expected_runs_to_cover,
     id_pattern,
     outcome_path,
@@ -94,3 +95,19 @@ def test_expected_runs_to_cover_known_answers():
     assert expected_runs_to_cover(16, 7) == pytest.approx(6.55403426663, rel=1e-10)
     with pytest.raises(ValueError, match="k = 0"):
         expected_runs_to_cover(4, 0)
+
+
+def test_coverage_by_sampling_known_answers():
+    """A budget that holds everything: one run, every share 1. A budget of one configuration a
+    run (equal costs): the coupon collector's n·H_n (10 ids: 29.29), within 10 %. Dear
+    configurations are rechecked less often than cheap ones under the greedy fill."""
+    ids = [f"x/{i}" for i in range(10)]
+    costs = dict.fromkeys(ids, 1.0)
+    runs, share = coverage_by_sampling(ids, 100.0, costs)
+    assert runs == 1.0 and set(share.values()) == {1.0}
+    runs, share = coverage_by_sampling(ids, 1.0, costs)
+    assert runs == pytest.approx(10 * sum(1 / i for i in range(1, 11)), rel=0.1)
+    assert sum(share.values()) == pytest.approx(1.0)
+    costs = {**costs, "x/0": 5.0}
+    _, share = coverage_by_sampling(ids, 5.0, costs)
+    assert share["x/0"] < min(share[i] for i in ids[1:])
