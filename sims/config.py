@@ -175,7 +175,7 @@ def _validator() -> jsonschema.Draft202012Validator:
 PATTERNS_IN_WORDS = {
     "results_dir": (
         "a relative path of ASCII letters, digits and _ . - / that does not start with - or / "
-        "(it becomes part of every output's path in the workflow's rules and shell commands)"
+        "(it becomes part of every output's path and of the rules' wildcard patterns)"
     ),
 }
 
