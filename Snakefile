@@ -86,6 +86,7 @@ onstart:
 
 
 include: "workflow/rules/common.smk"
+include: "workflow/rules/code.smk"
 include: "workflow/rules/identify.smk"
 include: "workflow/rules/simulate.smk"
 include: "workflow/rules/peaks.smk"
@@ -123,7 +124,7 @@ rule paper:
 
 
 rule panel:
-    """The panel's tables and figures (issue 16)."""
+    """The panel's tables and figures."""
     input:
         R("tables/panel_claims.csv"),
         figure("panel_verdicts"),
@@ -131,14 +132,14 @@ rule panel:
 
 
 rule realism:
-    """The claims with each realism knob of the plants alone and all together (issue 15)."""
+    """The claims with each realism knob of the plants alone and all together."""
     input:
         R("tables/realism.csv"),
         figure("realism"),
 
 
 rule guidelines:
-    """The paper's future work (issue 18): the design parameters' maps and curves, the guidelines
+    """The paper's future work: the design parameters' maps and curves, the guidelines
     table, and PD with the encoder-triggered saw-wave dither against PD."""
     input:
         R("tables/guidelines.csv"),

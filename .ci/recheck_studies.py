@@ -1,4 +1,4 @@
-"""CI's recheck of the studies (issue 26): regenerate a sample of the committed per-configuration
+"""CI's recheck of the studies: regenerate a sample of the committed per-configuration
 outcomes from scratch and compare them byte for byte, then the tables made from all outcomes.
 
 Usage (from the repository root, after the paper-style run)::

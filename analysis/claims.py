@@ -403,7 +403,7 @@ def check_keeps_fluctuating(tables: Tables, config: Mapping, spec: Spec) -> Outc
 # -- the claims -----------------------------------------------------------------------------------
 
 _WHY_PD = (
-    "CD matches or beats PD where marked (README, Results: CD's static residual and dither offset)"
+    "CD matches or beats PD where marked (docs/sec5.md: CD's static residual and dither offset)"
 )
 _WHY_VEL = "another case runs as fast or faster where marked"
 _WHY_REV = "at the peak the compensator already pushes with the experimenter in the unmarked share"
@@ -434,7 +434,7 @@ def _sec5(setup: str, sec: str) -> list[Spec]:
             {"p_hold": 0.001, "p_against": 0.05},
             {"setup": setup, "pairs": [("PD", "P"), ("CD", "C")], "all_ok": "all at p < 0.001"},
             "see the marked comparisons"
-            + ("; CD is bistable on Setup A (README)" if setup == "A" else ""),
+            + ("; CD is bistable on Setup A (docs/identification.md)" if setup == "A" else ""),
         ),
         Spec(
             f"S{sec}-c",
@@ -485,7 +485,7 @@ def _sec6(setup: str) -> list[Spec]:
                 "show": "all",
                 "all_ok": "",
             },
-            "algFC2 is α_N once slow, so their peaks differ little (README, Sec. 6.2)",
+            "algFC2 is α_N once slow, so their peaks differ little (docs/sec6.md)",
         ),
         Spec(
             f"S6.2-b{setup}",
@@ -496,8 +496,8 @@ def _sec6(setup: str) -> list[Spec]:
             check_comes_to_rest,
             {"min_share": 0.8},
             {"setup": setup},
-            "the dither, on in the static state, keeps the lightly held device moving (README, "
-            "Sec. 6.2)",
+            "the dither, on in the static state, keeps the lightly held device moving "
+            "(docs/sec6.md)",
         ),
         Spec(
             f"S6.2-c{setup}",
@@ -507,8 +507,7 @@ def _sec6(setup: str) -> list[Spec]:
             check_keeps_fluctuating,
             {"max_share": 0.2, "p_hold": 0.05},
             {"setup": setup},
-            "once slow, algFC2 is α_N (w → 0 within 100 ms): their holds are alike (README, "
-            "Sec. 6.2)",
+            "once slow, algFC2 is α_N (w → 0 within 100 ms): their holds are alike (docs/sec6.md)",
         ),
     ]
 
@@ -546,8 +545,8 @@ CLAIMS: tuple[Spec, ...] = (
         "identified F_p and F_n within 5 % of their mean on every joint",
         check_symmetric,
         {"max_asymmetry": 0.05},
-        why="the gravity model's mass error biases joint 1's identification one way (README, "
-        "Realism: only the model_error knob moves this claim)",
+        why="the gravity model's mass error biases joint 1's identification one way "
+        "(docs/realism.md: only the model_error knob moves this claim)",
     ),
     Spec(
         "S2.3-c",

@@ -1,4 +1,4 @@
-"""The guidelines and the saw-wave comparison read from the sweeps' rows (issue 18; the sweeps are
+"""The guidelines and the saw-wave comparison read from the sweeps' rows (the sweeps are
 :mod:`sims.guidelines`, their rows :mod:`analysis.sweep`).
 
 - **point**: one session of a batch; its summary is the mean of its windows' (Sec. 5) or

@@ -1,4 +1,4 @@
-"""The claims over the panel of simulated experimenters and devices (issue 16, :mod:`sims.panel`).
+"""The claims over the panel of simulated experimenters and devices (:mod:`sims.panel`).
 
 The unit of replication is the **member** (one experimenter on one device of each kind, one
 session a case): each member's paper-style run gives its verdicts and the inequalities its claims

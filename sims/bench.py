@@ -158,7 +158,7 @@ def _peak_rss_mb(setup: str) -> float:
     return int(done.stdout.split()[-1]) / 1024
 
 
-#: (row, target) of ``python -m sims.bench all`` (issue 14).
+#: (row, target) of ``python -m sims.bench all``.
 TARGETS = {
     "paper reproduction (snakemake --cores all)": "≤ 75 s",
     "smoke run": "≤ 25 s",

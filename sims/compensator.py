@@ -523,8 +523,8 @@ def _alg_fc2(s: CompensatorSettings, s6: Sec6Settings | None) -> Compensator:
 #: The cases of the paper, by the name a user types. Sec. 5: NC (no compensation), C (α = 0,
 #: R_d = 0, Mahvash & Okamura's compensator extended by Φ), CD (C with dither), P (α > 0,
 #: R_d = 0) and PD (α > 0 with dither, the proposed method). Sec. 6.2: alpha_N (α ≡ α_N),
-#: alpha_H (α ≡ α_H) and algFC2 (on-line α), each with Sec. 6's R_d. Issue 18 (the paper's future
-#: work, Sec. 4.2): PD_saw, PD with the encoder-triggered saw-wave dither (:class:`AlgFCSaw`).
+#: alpha_H (α ≡ α_H) and algFC2 (on-line α), each with Sec. 6's R_d. The paper's future
+#: work (Sec. 4.2): PD_saw, PD with the encoder-triggered saw-wave dither (:class:`AlgFCSaw`).
 CASES: dict[str, Callable[[CompensatorSettings, Sec6Settings | None], Compensator]] = {
     "NC": _nc,
     "C": _c,

@@ -12,12 +12,13 @@ ordinary exit by :func:`exit_on_sigterm`, so the temporary is removed at once.
 from __future__ import annotations
 
 import contextlib
+import hashlib
 import os
 import signal
 import sys
 import tempfile
 import threading
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from pathlib import Path
 
 from sims.errors import UserError
@@ -27,6 +28,7 @@ __all__ = [
     "atomic_path",
     "check_output_path",
     "check_workflow_paths",
+    "code_digest",
     "exit_on_sigterm",
     "remove_stale_temporaries",
     "start_job",
@@ -153,6 +155,17 @@ def write_csv(frame, path: str | os.PathLike, **to_csv_kwargs) -> None:
     """Write a pandas DataFrame as CSV through :func:`atomic_path`."""
     with atomic_path(path) as tmp:
         frame.to_csv(tmp, **to_csv_kwargs)
+
+
+def code_digest(paths: Iterable[str | os.PathLike], root: str | os.PathLike) -> str:
+    """The digest file of a set of source files: one line ``<sha256>  <path>`` a file, the path
+    relative to ``root``, sorted by path, in the format ``sha256sum --check`` reads from ``root``.
+
+    The workflow's rules take this one file as their code input instead of every source file:
+    it changes when a file of the set changes, so an edit reruns what depends on it."""
+    root = Path(root).resolve()
+    files = sorted(Path(p).resolve().relative_to(root).as_posix() for p in paths)
+    return "".join(f"{hashlib.sha256((root / f).read_bytes()).hexdigest()}  {f}\n" for f in files)
 
 
 def write_text(path: str | os.PathLike, text: str) -> None:

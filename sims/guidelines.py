@@ -1,4 +1,4 @@
-"""Sweeps of the compensator's design parameters and the saw-wave comparison (issue 18).
+"""Sweeps of the compensator's design parameters and the saw-wave comparison.
 
 The paper's Sec. 7 asks for "guidelines for the choice of the parameters in the new compensator";
 Sec. 4.2 leaves the encoder-triggered saw-wave dither of [12] for future study. Both are answered

@@ -1,4 +1,4 @@
-"""The panel of simulated experimenters and devices (issue 16): its members' parameters and configs.
+"""The panel of simulated experimenters and devices: its members' parameters and configs.
 
 A **member** is one simulated experimenter on one device of each kind: a draw of the unknowns the
 paper does not give and this project chose (the hand, the devices, the realism knobs' values).

@@ -1,4 +1,4 @@
-"""The plants' realism knobs (issue 15) and the configs that switch them one at a time.
+"""The plants' realism knobs and the configs that switch them one at a time.
 
 Each knob is a set of config keys whose configured values are what a real device has, as far as
 sources say (the config's comments), and whose "off" values make the plant exactly the

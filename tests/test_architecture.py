@@ -1,4 +1,4 @@
-"""The shape of the house (issue 13): no import circles, sims never imports analysis, analysis uses
+"""The shape of the house: no import circles, sims never imports analysis, analysis uses
 only sims' documented public API, no module imports another's private name, short functions.
 
 Imports are read from the source (``ast``), module-level and function-level alike, so a lazy
@@ -143,7 +143,7 @@ def test_every_logged_field_is_named_once_in_the_loop():
 
 
 def test_nothing_but_the_benchmarks_starts_snakemake():
-    """One workflow (issue 24): no module, script or rule starts a nested Snakemake; the studies'
+    """One workflow: no module, script or rule starts a nested Snakemake; the studies'
     configurations are wildcards of the paper's rules. sims.bench times the workflow as a user
     runs it, and is the one exception."""
     offenders = []

@@ -1,5 +1,5 @@
 """Every bad input is refused in one line ``error: …`` naming the key or file, exit status 2, before
-any physics where it can be judged up front, and leaves no output behind (issue 12).
+any physics where it can be judged up front, and leaves no output behind.
 
 The CLI cases run ``sims.__main__.main`` in-process (the same code path as ``python -m sims``,
 without an interpreter start-up per case); a few run as real processes to check stderr as a user

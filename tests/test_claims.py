@@ -13,7 +13,7 @@ from analysis.rules import DOES_NOT_HOLD, HOLDS, INCONCLUSIVE, NOT_EVALUATED, Co
 
 
 def test_field_columns_match_exactly_not_by_prefix():
-    """The defect of issue 11: 'f' picked up f_m_0, f_d_0, … on Setup B."""
+    """A defect once fixed: 'f' picked up f_m_0, f_d_0, … on Setup B."""
     frame = pd.DataFrame(
         {"f_0": [1.0], "f_m_0": [2.0], "f_1": [3.0], "f_m_1": [4.0], "f_phi_1": [5.0]}
     )

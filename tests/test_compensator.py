@@ -261,7 +261,7 @@ def test_phi_term_uses_model_velocity_eq22j():
     assert f[-1] == pytest.approx(-25.0 - c * v, rel=1e-9)
 
 
-# -- the encoder-triggered saw-wave dither (issue 18; AlgFCSaw's docstring) ------------------------
+# -- the encoder-triggered saw-wave dither (AlgFCSaw's docstring) ------------------------
 
 
 def make_saw(fp=35.0, fn=25.0, alpha=20.0, rd=1.0, omega=2 * math.pi * 15, t=T) -> AlgFCSaw:

@@ -217,7 +217,9 @@ def _saw_rows(pd_means, saw_means, lost=()):
                             "seed": member,
                             "direction": direction,
                             "peak_force_n": mean + 0.1 * (w % 3),
-                            "hold_travel_m": mean * 1e-4,
+                            # a spread over the windows, as measured ones have (constant
+                            # samples make scipy's t-test warn of precision loss)
+                            "hold_travel_m": mean * 1e-4 * (1 + 0.01 * (w % 3)),
                             "time_to_rest_s": 1.0,
                             "time_to_rest_ee_s": 1.0,
                             "static_switches_per_s": 1.0,

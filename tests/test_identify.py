@@ -133,7 +133,7 @@ def test_tracking_ratio_known_value():
 
 
 def _oscillating_b():
-    """Setup B with joint 0's drive damped by 1 % (panel member 1 of issue 16's first design):
+    """Setup B with joint 0's drive damped by 1 % (member 1 of the panel's first design):
     the identification's velocity gain 5 N m s/rad makes its loop oscillate at the drive mode."""
     config = load()
     config["setup_b"]["plant"]["joint_damping_ratio"] = 0.0125

@@ -1,4 +1,4 @@
-"""Interruptions (issue 30): SIGTERM and Ctrl-C at several moments of a small workflow leave a
+"""Interruptions: SIGTERM and Ctrl-C at several moments of a small workflow leave a
 state from which the same command finishes with the results of an uninterrupted run, byte for
 byte. Behind the marker ``workflow`` (each case runs the workflow twice).
 

@@ -1,4 +1,4 @@
-"""The panel (issue 16): members' draws and configs, their outcomes (a lost setup among them), and
+"""The panel: members' draws and configs, their outcomes (a lost setup among them), and
 the panel's statistics on data whose answer is known."""
 
 import copy

@@ -1,4 +1,4 @@
-"""Physics checks of the plants' realism (issue 15): stiction and the Stribeck curve, the
+"""Physics checks of the plants' realism: stiction and the Stribeck curve, the
 actuation delay, the force sensor's noise and bandwidth, Setup B's gravity-model error, and a
 ``/truth`` whose friction is the friction the plant applies."""
 

@@ -1,5 +1,5 @@
 """The smoke workflow through the SLURM profile gives the same tables and claims, byte for byte, as
-the local smoke run (issue 17). Runs where a SLURM cluster answers (`sinfo`) and the executor
+the local smoke run. Runs where a SLURM cluster answers (`sinfo`) and the executor
 plugin is installed (`uv sync --group cluster`); `workflow/cluster/one-node-slurm up` makes one
 on a Debian machine, and `.ci/run` does so when it can. Deselected by default:
 `uv run pytest -m slurm`.

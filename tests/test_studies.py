@@ -1,4 +1,4 @@
-"""The studies' configurations (issue 24) and CI's sample of them (issue 26): ids, derivation,
+"""The studies' configurations and CI's sample of them: ids, derivation,
 aliases, the reproducible sample and its coverage."""
 
 import re

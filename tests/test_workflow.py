@@ -198,7 +198,7 @@ def _job_counts(*args):
 
 
 def test_dry_run_of_the_panel_is_consistent():
-    """The default target runs the panel in one DAG (issue 24): every drawn member's sessions are
+    """The default target runs the panel in one DAG: every drawn member's sessions are
     simulate jobs (M − 1 members × 16 sessions), with their own identification, tables and claims;
     member 0 is the paper-style run. The paper target runs none of it."""
     from sims.config import load
@@ -274,7 +274,7 @@ def _edit(path: Path) -> None:
 @workflow
 def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     """Package code is an input of its rules: after an edit the default command reruns what
-    depends on it, and nothing else (issue 12: results follow the code)."""
+    depends on it, and nothing else (results follow the code)."""
     _, run, _ = smoke_work
     work = run.parent
     assert "Nothing to be done" in _dry_run_jobs(smoke_work)

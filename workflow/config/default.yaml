@@ -26,7 +26,7 @@ identification:
   frequencies_hz: [0.5, 1.0, 2.0, 4.0]   # chosen: four speeds an octave apart, as the several frequencies of ref. [10]
   cycles: 4                              # chosen: the first cycle is a transient and dropped; three pairs a direction remain
   peak_window_s: 0.02                    # chosen: the encoder's velocity over 20 ms (4 counts at 1 cm/s on Setup A)
-  max_tracking_ratio: 3.0                # chosen: the loop tracks when its peak velocity is within 3 × the command's; the reference devices' peak at ≤ 1.8 × (stick-slip at 0.5 Hz), a loop oscillating at a drive mode at 7–58 × (panel member 1, issue 16)
+  max_tracking_ratio: 3.0                # chosen: the loop tracks when its peak velocity is within 3 × the command's; the reference devices' peak at ≤ 1.8 × (stick-slip at 0.5 Hz), a loop oscillating at a drive mode at 7–58 × (member 1 of the panel's first design)
   velocity_gain_halvings: 3              # chosen: as an engineer would, halve the velocity gain of a joint whose loop does not track, up to 3 times (to 1/8)
   ramp:
     rate_a_n_per_s: 10.0                 # chosen: slow against the belt mode; breakaway within about 4 s
@@ -60,7 +60,7 @@ setup_a:
     static_friction_negative_n: 37.5     # S_n = 1.5 F_n, as above
     stribeck_velocity_m_per_s: 0.001     # v_s of the same sources (1 mm/s)
     viscous_friction_n_s_per_m: 50.0     # chosen: Φ(v) = c v, straight as Fig. 4(a); 15 N at the hand's 0.3 m/s peak speed
-    actuation_delay_ticks: 1             # issue 15: a servo amplifier and bus apply tick k's command from tick k + 1
+    actuation_delay_ticks: 1             # a servo amplifier and bus apply tick k's command from tick k + 1
     physics_substeps: 4                  # chosen by the convergence check (README): 0.25 ms PyBullet steps
   compensator:
     stiffness_n_per_m: 1.2e+6             # K, Sec. 5.1
@@ -87,7 +87,7 @@ setup_b:
     friction_nm: [6.85, 9.56, 3.15]            # Sec. 5.2: F_p = F_n per joint
     static_friction_nm: [10.275, 14.34, 4.725] # S = 1.5 F, as Setup A's (README): no harmonic-drive measurement in the sources at hand
     stribeck_velocity_rad_per_s: 0.0025        # chosen: Setup A's 1 mm/s at the grip's ~0.4 m radius
-    actuation_delay_ticks: 1                   # issue 15: as Setup A's
+    actuation_delay_ticks: 1                   # as Setup A's
     viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # chosen: a straight symmetric Φ equal to the Coulomb level at 1 rad/s
     gravity_m_per_s2: 9.81                     # standard gravity
     solver_inner_iterations: 10                # chosen: Bullet's default 1 lets the held arm creep by counts (README)
@@ -132,10 +132,10 @@ hand:
   correction_gain_n_per_m_s: 1000.0      # chosen: B_h K_h / (m K_v) ≥ 5 for either device's inertia m (sims/hand.py)
   correction_leak_s: 0.1                 # chosen: past the plan, the extra push is released within a reaction time
 
-panel:                                   # issue 16: the claims over simulated experimenters and devices (sims.panel, analysis.panel; README "Panel")
-  members: 12                            # issue 16: M = 12 members; member 0 is the configuration above (the paper-style run)
+panel:                                   # the claims over simulated experimenters and devices (sims.panel, analysis.panel; README "Panel")
+  members: 12                            # M = 12 members; member 0 is the configuration above (the paper-style run)
   seed: 0                                # chosen: the panel's own seed (its optimised Latin hypercube, sims.panel); member k's sessions use seed k
-  keep_logs: false                       # issue 16: members' session logs removed once their claims are written (member 0's are the run above)
+  keep_logs: false                       # members' session logs removed once their claims are written (member 0's are the run above)
   parameters:                            # each drawn uniformly on [low, high] (scale log: uniformly in its logarithm); sources:
     hand_stiffness_n_per_m: {low: 400.0, high: 1000.0, scale: log}    # Mussa-Ivaldi 1985, Tsuji 1995: 100–1000 N/m; a firm grasp of the grip, the upper part of the range, so that with the lowest damping and the highest correction gain below the hand keeps B_h K_h / (m K_v) ≥ 2 on Setup A (m ≈ 5 kg with the hand; sims/hand.py)
     hand_damping_n_s_per_m: {low: 25.0, high: 50.0, scale: log}       # Tsuji 1995: 5–50 N s/m; the upper part, for the same reasons
@@ -157,16 +157,16 @@ panel:                                   # issue 16: the claims over simulated e
     b_joint_damping_ratio: {low: 0.01, high: 0.05}                     # chosen: harmonic drives damp their joint mode by a few %
     stiction_ratio: {low: 1.2, high: 2.0}                              # chosen: about the 1.5 of Canudas de Wit et al. 1995 and Olsson et al. 1998's example; S/F of a few tenths above 1 to 2
     stribeck_velocity_factor: {low: 0.5, high: 2.0, scale: log}        # chosen: half to twice the sources' v_s (1 mm/s on A)
-    actuation_delay_ticks: {low: 1, high: 2}                           # issue 15: one tick on every real servo axis; two where the amplifier's bus adds one
+    actuation_delay_ticks: {low: 1, high: 2}                           # one tick on every real servo axis; two where the amplifier's bus adds one
     sensor_noise_sd_n: {low: 0.05, high: 0.2, scale: log}              # chosen: half to twice the reference's resolution class
     gravity_model_mass_error: {low: -0.05, high: 0.05}                 # chosen: a CAD or catalogue mass model of a cast arm is good to about 5 %, either way
 
-guidelines:                              # issue 18: the paper's future work (sims.guidelines, analysis.guidelines; README "Guidelines")
-  members: 12                            # issue 18: the curves run on every member of the panel above (the maps on member 0 alone)
-  saw_members: 12                        # issue 18: the saw comparison on every member of the panel (about 1 min of sessions a member)
+guidelines:                              # the paper's future work (sims.guidelines, analysis.guidelines; README "Guidelines")
+  members: 12                            # the curves run on every member of the panel above (the maps on member 0 alone)
+  saw_members: 12                        # the saw comparison on every member of the panel (about 1 min of sessions a member)
   sec5_cycles: 10                        # chosen: a sweep's Sec. 5 sessions are cut from 30 to 10 cycles (20 windows): a third of the cost; the saw comparison keeps 30
   grids:                                 # member 0's two-parameter maps (K/K_b × R_d, α × R_d) and one-parameter sweeps
-    stiffness_ratio: [0.3, 0.5, 0.7, 0.9, 1.1, 1.3, 1.5]   # issue 18: K/K_b from about 0.3 to 1.5; the paper's 0.71 (A) and 0.71 (B) lie between 0.7 and 0.9
+    stiffness_ratio: [0.3, 0.5, 0.7, 0.9, 1.1, 1.3, 1.5]   # K/K_b from about 0.3 to 1.5; the paper's 0.71 (A) and 0.71 (B) lie between 0.7 and 0.9
     dither_ratio: [0.0, 0.1, 0.3, 0.5, 1.0, 1.5]          # chosen: none to 1.5 × the Coulomb level, the paper's 0.3 (B), 0.5 (Sec. 6.2 A) and 1.0 (A) among them
     alpha_per_s: [0.0, 5.0, 10.0, 20.0, 50.0, 100.0, 200.0]  # chosen: from C's 0 to 10 × the paper's 20 1/s
     dither_frequency_hz: [1.0, 2.5, 5.0, 10.0, 15.0, 30.0, 60.0]  # chosen: from the metronome's order (0.667 Hz) to 4 × the paper's 15 Hz; at most 250 Hz (the saw's 2 steps a half period)

@@ -17,7 +17,7 @@ rule paper_claims:
         log_A=c_session_log("A"),
         log_B=c_session_log("B"),
         sessions=all_logs,
-        code=CLAIMS_CODE,
+        code=code("claims"),
     output:
         csv=P("tables/claims_paper.csv"),
         md=P("tables/claims_paper.md"),
@@ -38,7 +38,7 @@ rule claims:
         paper=R("tables/claims_paper.csv"),
         panel=R("tables/panel_claims.csv"),
         correlation=R("tables/panel_correlation.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         csv=report(R("claims.csv"), caption="../report/claims.rst", category="Claims"),
         md=R("claims.md"),

@@ -83,6 +83,25 @@ STUDY_ANALYSIS = ("analysis/panel.py", "analysis/guidelines.py", "analysis/sweep
 CLAIMS_CODE = [
     p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(STUDY_ANALYSIS)
 ]
+#: What a guidelines batch runs: the sessions' code, the sweeps' definitions and the reduction to
+#: rows (not the tables read from them: editing those reruns no session).
+BATCH_CODE = [
+    *SIMS_CODE,
+    *CLAIMS_CODE,
+    str(Path(sims.__file__).parent / "guidelines.py"),
+    str(Path(analysis.__file__).parent / "sweep.py"),
+]
+#: The code sets by name: each is one digest file (workflow/rules/code.smk, sims.files.code_digest),
+#: the one code input of the rules that run it.
+CODE = {"sims": SIMS_CODE, "claims": CLAIMS_CODE, "analysis": ANALYSIS_CODE, "batch": BATCH_CODE}
+#: The repository's root: the digests name the files relative to it.
+REPOSITORY = Path(sims.__file__).resolve().parent.parent
+
+
+def code(name):
+    """The digest file of the code set ``name`` (CODE): a rule's input standing for its code."""
+    return R(f"code/{name}.sha256")
+
 
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
 #: that changing them does not rerun the sessions.

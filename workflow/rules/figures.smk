@@ -3,7 +3,7 @@ rule fig03:
     input:
         ramp_a=R("identified/A_ramp.csv"),
         ramp_b=R("identified/B_ramp.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig03.png"), caption="../report/fig03.rst", category="Identification"),
         pdf=R("figures/fig03.pdf"),
@@ -18,7 +18,7 @@ rule fig04:
     input:
         laws=expand(R("identified/{setup}.json"), setup=["A", "B"]),
         pairs=expand(R("identified/{setup}_pairs.csv"), setup=["A", "B"]),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig04.png"), caption="../report/fig04.rst", category="Identification"),
         pdf=R("figures/fig04.pdf"),
@@ -34,7 +34,7 @@ rule fig06:
     """Fig. 6: one typical cycle of Setup A for the five cases."""
     input:
         logs=first_seed_runs("A"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig06.png"), caption="../report/fig06.rst", category="Setup A"),
         pdf=R("figures/fig06.pdf"),
@@ -52,7 +52,7 @@ rule fig07:
     input:
         summary=R("tables/A_summary.csv"),
         ttests=R("tables/A_ttests.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig07.png"), caption="../report/fig07.rst", category="Setup A"),
         pdf=R("figures/fig07.pdf"),
@@ -66,7 +66,7 @@ rule fig08:
     """Fig. 8: one square cycle of Setup B for the five cases."""
     input:
         logs=first_seed_runs("B"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig08.png"), caption="../report/fig08.rst", category="Setup B"),
         pdf=R("figures/fig08.pdf"),
@@ -84,7 +84,7 @@ rule fig09:
     input:
         summary=R("tables/B_summary.csv"),
         ttests=R("tables/B_ttests.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig09.png"), caption="../report/fig09.rst", category="Setup B"),
         pdf=R("figures/fig09.pdf"),
@@ -99,7 +99,7 @@ rule fig10:
     input:
         logs=first_seed_runs("A", experiment="sec6"),
         summary=R("tables/A_sec6_summary.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig10.png"), caption="../report/fig10.rst", category="Setup A"),
         pdf=R("figures/fig10.pdf"),
@@ -118,7 +118,7 @@ rule fig11:
     input:
         logs=first_seed_runs("B", experiment="sec6"),
         summary=R("tables/B_sec6_summary.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/fig11.png"), caption="../report/fig11.rst", category="Setup B"),
         pdf=R("figures/fig11.pdf"),

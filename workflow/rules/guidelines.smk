@@ -1,4 +1,4 @@
-# The paper's future work (issue 18, sims.guidelines, analysis.sweep, analysis.guidelines):
+# The paper's future work (sims.guidelines, analysis.sweep, analysis.guidelines):
 # `snakemake guidelines`. A batch is one sweep of the compensator's design parameters (or the
 # saw-wave comparison) on one setup and one member of the panel, its sessions run in memory and
 # reduced to rows (no logs); then the points' summary, the guidelines table, the saw comparison and
@@ -8,14 +8,6 @@
 from sims.guidelines import batch_ids
 
 GUIDELINE_BATCHES = batch_ids(config)
-#: What a batch runs: the sessions' code, the sweeps' definitions and the reduction to rows (not
-#: the tables read from them: editing those reruns no session).
-BATCH_CODE = [
-    *SIMS_CODE,
-    *CLAIMS_CODE,
-    str(Path(sims.__file__).parent / "guidelines.py"),
-    str(Path(analysis.__file__).parent / "sweep.py"),
-]
 
 
 def batch_member_inputs(wildcards):
@@ -35,7 +27,7 @@ rule guidelines_batch:
     """One sweep on one setup and member: every point's session, reduced to rows (analysis.sweep)."""
     input:
         unpack(batch_member_inputs),
-        code=BATCH_CODE,
+        code=code("batch"),
     output:
         R("guidelines/m{member}/{setup}_{sweep}.csv"),
     log:
@@ -57,7 +49,7 @@ rule guidelines_table:
     PD (analysis.guidelines)."""
     input:
         batches=[R(f"guidelines/m{m}/{s}_{w}.csv") for m, s, w in GUIDELINE_BATCHES],
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         points=R("tables/guidelines_points.csv"),
         guidelines=R("tables/guidelines.csv"),
@@ -75,7 +67,7 @@ rule guidelines_maps_figure:
     """Member 0's two-parameter maps: K/K_b × R_d and α × R_d (analysis.figures.guidelines)."""
     input:
         points=R("tables/guidelines_points.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/guidelines_maps.png"), caption="../report/guidelines.rst", category="Guidelines"),
         pdf=R("figures/guidelines_maps.pdf"),
@@ -99,7 +91,7 @@ use rule guidelines_maps_figure as saw_figure with:
     input:
         points=R("tables/guidelines_points.csv"),
         saw=R("tables/saw.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/saw.png"), caption="../report/guidelines.rst", category="Guidelines"),
         pdf=R("figures/saw.pdf"),

@@ -1,7 +1,7 @@
 rule identify:
     """Identify a setup's friction (Sec. 2.3): F_p, F_n and Φ per joint, from actuator force and encoder."""
     input:
-        code=SIMS_CODE,
+        code=code("sims"),
     output:
         laws=P("identified/{setup}.json"),
         pairs=P("identified/{setup}_pairs.csv"),
@@ -16,7 +16,7 @@ rule identify:
 rule ramp:
     """The presliding ramp test of Fig. 3 on a setup (joint 0 on Setup B)."""
     input:
-        code=SIMS_CODE,
+        code=code("sims"),
     output:
         P("identified/{setup}_ramp.csv"),
     log:
@@ -32,7 +32,7 @@ rule identified_vs_true:
     input:
         laws=expand(P("identified/{setup}.json"), setup=["A", "B"], allow_missing=True),
         pairs=expand(P("identified/{setup}_pairs.csv"), setup=["A", "B"], allow_missing=True),
-        code=CLAIMS_CODE,
+        code=code("claims"),
     output:
         report(P("tables/identified_vs_true.csv"), caption="../report/identified.rst", category="Tables"),
     log:

@@ -1,4 +1,4 @@
-# The panel of simulated experimenters and devices (issue 16, sims.panel, analysis.panel).
+# The panel of simulated experimenters and devices (sims.panel, analysis.panel).
 # Member 0 is the paper-style run itself (results/); member k ≥ 1 is a configuration of the
 # studies (sims.studies): its sessions, identification, tables and claims are jobs of this
 # workflow's own rules under results/panel/m<k>/, its session logs temporary (panel.keep_logs
@@ -60,7 +60,7 @@ rule panel_table:
     correlations of each claim's margin with each parameter (analysis.panel)."""
     input:
         outcomes=expand(R("panel/m{member}/outcome.json"), member=PANEL_IDS),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         members=R("tables/panel_members.csv"),
         verdicts=R("tables/panel_verdicts.csv"),
@@ -79,7 +79,7 @@ rule panel_verdicts_figure:
     input:
         verdicts=R("tables/panel_verdicts.csv"),
         claims=R("tables/panel_claims.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/panel_verdicts.png"), caption="../report/panel.rst", category="Panel"),
         pdf=R("figures/panel_verdicts.pdf"),
@@ -93,7 +93,7 @@ rule panel_correlation_figure:
     """Claims × drawn parameters: Spearman's ρ of each claim's margin (analysis.figures.panel)."""
     input:
         correlation=R("tables/panel_correlation.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/panel_correlation.png"), caption="../report/panel.rst", category="Panel"),
         pdf=R("figures/panel_correlation.pdf"),

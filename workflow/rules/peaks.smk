@@ -4,7 +4,7 @@ rule peaks:
     reads all its cases' logs."""
     input:
         logs=session_logs("sec5"),
-        code=CLAIMS_CODE,
+        code=code("claims"),
     output:
         expand(P("peaks/{setup}/{case}/seed{seed}.csv"), case=config["cases"], allow_missing=True),
     log:
@@ -20,7 +20,7 @@ rule hold_metrics:
     session: peak per movement, and travel and rest in each hold (analysis.hold)."""
     input:
         logs=session_logs("sec6"),
-        code=CLAIMS_CODE,
+        code=code("claims"),
     output:
         expand(P("sec6/{setup}/{case}/seed{seed}.csv"), case=config["sec6_cases"], allow_missing=True),
     log:

@@ -1,4 +1,4 @@
-# The claims under each realism knob of the plants (issue 15, sims.realism): `snakemake realism`.
+# The claims under each realism knob of the plants (sims.realism): `snakemake realism`.
 # Each variant is a configuration of the studies (sims.studies): its sessions, identification,
 # tables and claims are jobs of this workflow's own rules under results/realism/<variant>/, its
 # session logs temporary. The variant "all" is the reference configuration itself: its claims
@@ -17,7 +17,7 @@ rule realism_table:
     """Claims × variants: results/tables/realism.csv (analysis.realism)."""
     input:
         claims=[variant_claims(v) for v in VARIANTS],
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         R("tables/realism.csv"),
     log:
@@ -32,7 +32,7 @@ rule realism_figure:
     """Each claim's verdict under each variant (analysis.figures.realism)."""
     input:
         table=R("tables/realism.csv"),
-        code=ANALYSIS_CODE,
+        code=code("analysis"),
     output:
         png=report(R("figures/realism.png"), caption="../report/realism.rst", category="Realism"),
         pdf=R("figures/realism.pdf"),

@@ -5,7 +5,7 @@ rule simulate:
     written with its /config saying so (lost), for its claims to count as lost."""
     input:
         friction=identified_friction,
-        code=SIMS_CODE,
+        code=code("sims"),
     output:
         P("runs/{setup}/{experiment}/{case}/seed{seed}.mcap"),
     log:

@@ -2,7 +2,7 @@ rule stats:
     """Pooled peaks, mean ± sd per case and direction, and t-tests between cases (analysis.stats)."""
     input:
         peaks=peak_tables,
-        code=CLAIMS_CODE,
+        code=code("claims"),
     output:
         peaks=P("tables/{setup}_peaks.csv"),
         summary=report(P("tables/{setup}_summary.csv"), caption="../report/summary.rst", category="Tables"),
@@ -30,7 +30,7 @@ rule sec6_stats:
     """Sec. 6.2: pooled metrics, their summary per case, and t-tests of the peaks (analysis.sec6_tables)."""
     input:
         metrics=sec6_tables,
-        code=CLAIMS_CODE,
+        code=code("claims"),
     output:
         metrics=P("tables/{setup}_sec6_metrics.csv"),
         summary=report(P("tables/{setup}_sec6_summary.csv"), caption="../report/sec6_summary.rst", category="Tables"),

@@ -562,7 +562,7 @@ properties:
 
   guidelines:
     description: >
-      The paper's future work (issue 18; sims.guidelines, analysis.guidelines; README
+      The paper's future work (sims.guidelines, analysis.guidelines; README
       "Guidelines"): sweeps of the compensator's design parameters on member 0 (maps) and over
       the panel's first members (curves), and PD_saw (the encoder-triggered saw-wave dither)
       against PD. Axes: stiffness_ratio K/K_b (K_b the belt's or joint 0's drive stiffness),
