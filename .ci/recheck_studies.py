@@ -54,7 +54,14 @@ DERIVED_GUIDELINES = [
     "tables/saw.csv",
     "tables/saw_ttests.csv",
 ]
-DERIVED_RULES = ["panel_outcome", "panel_table", "claims", "realism_table", "guidelines_table"]
+DERIVED_RULES = [
+    "code_digest",
+    "panel_outcome",
+    "panel_table",
+    "claims",
+    "realism_table",
+    "guidelines_table",
+]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]  # then the targets, then OPTIONS
 OPTIONS = ["--cores", "all", "--quiet", "rules"]  # (--quiet takes every word after it)
 

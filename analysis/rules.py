@@ -13,7 +13,7 @@ Verdicts:
 
 The p-values are those of Student's t-test over the windows of one session per case, as the
 paper's: they treat the windows of one session as independent samples, which they are not for the
-question "for any experimenter" (see the README).
+question "for any experimenter" (see docs/panel.md).
 """
 
 from __future__ import annotations

@@ -158,19 +158,21 @@ def _peak_rss_mb(setup: str) -> float:
     return int(done.stdout.split()[-1]) / 1024
 
 
-#: (row, target) of ``python -m sims.bench all``.
+#: (row, target) of ``python -m sims.bench all``: the speed targets the project set itself (a
+#: session in 8 s on B and 1.6 s on A, the paper-style run in 75 s, the smoke run in 60 s, the
+#: test command in 90 s, 600 MB a session, 0.6 s to read a log), on a 2-core machine.
 TARGETS = {
-    "paper reproduction (snakemake --cores all)": "≤ 75 s",
-    "smoke run": "≤ 25 s",
-    "pytest (default selection)": "≤ 60 s",
-    "one Setup A Sec. 5 session": "≤ 2.0 s",
-    "one Setup B Sec. 5 session": "≤ 10 s",
-    "loop / bare stepSimulation, A": "≤ 2.0",
-    "loop / bare stepSimulation, B": "≤ 2.0",
+    "paper-style run (snakemake --cores all paper)": "≤ 75 s",
+    "smoke run": "≤ 60 s",
+    "pytest (default selection)": "≤ 90 s",
+    "one Setup A Sec. 5 session": "≤ 1.6 s",
+    "one Setup B Sec. 5 session": "≤ 8 s",
+    "loop / bare stepSimulation, A": "",
+    "loop / bare stepSimulation, B": "",
     "  the plant's substep loop alone, A": "(floor)",
     "  the plant's substep loop alone, B": "(floor)",
-    "reading one Setup B log into frames": "≤ 1.0 s",
-    "peak RSS of a Setup B session": "≤ 1 GB",
+    "reading one Setup B log into frames": "≤ 0.6 s",
+    "peak RSS of a Setup B session": "≤ 600 MB",
 }
 
 
@@ -194,15 +196,17 @@ def bench_all(quick: bool = False) -> None:
         if setup == "B":
             rows["reading one Setup B log into frames"] = f"{m['read_s']:.2f} s"
     if not quick:
-        snakemake = [sys.executable, "-m", "snakemake", "--cores", "all", "-q"]
+        # the targets first: --configfile and -q take every word after them
+        snakemake = [sys.executable, "-m", "snakemake"]
         for row, extra in (
-            ("paper reproduction (snakemake --cores all)", []),
+            ("paper-style run (snakemake --cores all paper)", ["paper"]),
             ("smoke run", ["--configfile", "workflow/config/smoke.yaml"]),
         ):
             with tempfile.TemporaryDirectory() as tmp:
                 shutil.copy(root / "Snakefile", tmp)
                 shutil.copytree(root / "workflow", Path(tmp) / "workflow")
-                rows[row] = f"{_wall([*snakemake, *extra], tmp):.0f} s"
+                cmd = [*snakemake, *extra, "--cores", "all", "-q"]
+                rows[row] = f"{_wall(cmd, tmp):.0f} s"
         env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
         pytest = [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider"]
         rows["pytest (default selection)"] = f"{_wall(pytest, root, env):.0f} s"

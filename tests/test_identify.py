@@ -82,7 +82,8 @@ def test_identification_recovers_setup_b(joint):
 def test_identification_keeps_working_with_the_realism_knobs_on(setup, joint):
     """With stiction, the delay and (Setup B) the gravity model's 5 % mass error on, the
     identified Coulomb levels stay within 10 % of the true ones: the stiction lies below the
-    identification's speeds, and the gravity error shows as an asymmetry on joint 1 (README)."""
+    identification's speeds, and the gravity error shows as an asymmetry on joint 1
+    (docs/identification.md)."""
     config = load()
     laws = (setup_a_params if setup == "A" else setup_b_params)(config).friction_laws()
     law = fit_friction_law(identify(setup, config, joint))

@@ -1,6 +1,6 @@
 """The workflow's smoke run end to end, in a temporary directory and run from another one
 (``--snakefile``/``--directory``): behind the marker ``workflow`` (CI runs it, ``uv run pytest -m
-workflow``); the dry runs and the README's tables are checked in the default run."""
+workflow``); the dry runs are checked in the default run (the docs' tables: tests/test_docs.py)."""
 
 import os
 import re
@@ -71,6 +71,18 @@ def test_every_target_exists(smoke):
             assert (smoke / "runs" / setup / "sec5" / case / "seed0.log").exists()
         for case in ["alpha_N", "alpha_H", "algFC2"]:
             assert (smoke / "runs" / setup / "sec6" / case / "seed0.mcap").exists()
+
+
+@workflow
+def test_the_report_opens_on_the_verdict_table(smoke):
+    """The report's front page (its workflow description) is the verdict table of this run's
+    claims (results-smoke/report/verdicts.rst, included by workflow/report/workflow.rst)."""
+    html = (smoke / "report.html").read_text(encoding="utf-8", errors="replace")
+    claims = pd.read_csv(smoke / "claims.csv", dtype=str, keep_default_na=False)
+    front = html[html.index("var workflow_desc") :][:200_000]
+    assert "Verdicts" in front and "Over the panel of 2 simulated experimenters" in front
+    for claim_id in claims["id"]:
+        assert claim_id in front
 
 
 @workflow
@@ -229,25 +241,6 @@ def test_dry_run_of_the_realism_target_is_consistent():
     assert counts["realism_table"] == counts["realism_figure"] == "1"
 
 
-def test_readme_shows_the_committed_claims():
-    """The README's claims table is results/claims.md's, as committed (CI checks that one)."""
-    readme = (ROOT / "README.md").read_text()
-    claims = (ROOT / "results" / "claims.md").read_text()
-    block = readme.split("<!-- claims:start -->")[1].split("<!-- claims:end -->")[0].strip()
-    assert block == claims[claims.index("| id |") :].strip()
-
-
-def test_readme_shows_the_committed_realism_table():
-    """The README's realism table is results/tables/realism.csv's (analysis.realism.markdown)."""
-    from analysis.realism import markdown
-
-    table = pd.read_csv(ROOT / "results" / "tables" / "realism.csv", keep_default_na=False)
-    table["changed_vs_ideal"] = table["changed_vs_ideal"].astype(str) == "True"
-    readme = (ROOT / "README.md").read_text()
-    block = readme.split("<!-- realism:start -->")[1].split("<!-- realism:end -->")[0].strip()
-    assert block == markdown(table).strip()
-
-
 def _dry_run_jobs(smoke_work, *extra: str) -> str:
     smoke, run, env = smoke_work
     done = subprocess.run([*smoke, "-n", *extra], cwd=run, env=env, capture_output=True, text=True)
@@ -285,29 +278,3 @@ def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     _edit(work / "sims" / "hand.py")
     jobs = _dry_run_jobs(smoke_work)
     assert "rule simulate:" in jobs and "rule simulate_study:" in jobs
-
-
-def test_readme_shows_the_committed_panel():
-    """The README's panel tables are results/claims.csv's and results/tables/panel_members.csv's
-    (analysis.panel.summary_markdown, members_markdown)."""
-    from analysis.panel import members_markdown, summary_markdown
-
-    readme = (ROOT / "README.md").read_text()
-    claims = pd.read_csv(ROOT / "results" / "claims.csv", dtype=str, keep_default_na=False)
-    block = readme.split("<!-- panel:start -->")[1].split("<!-- panel:end -->")[0].strip()
-    assert block == summary_markdown(claims).strip()
-    members = pd.read_csv(ROOT / "results" / "tables" / "panel_members.csv", keep_default_na=False)
-    block = readme.split("<!-- members:start -->")[1].split("<!-- members:end -->")[0].strip()
-    assert block == members_markdown(members).strip()
-
-
-def test_readme_shows_the_committed_guidelines():
-    """The README's guidelines and saw tables are results/tables/guidelines.csv's and saw.csv's
-    (analysis.guidelines.guidelines_markdown, saw_markdown)."""
-    from analysis.guidelines import guidelines_markdown, saw_markdown
-
-    readme = (ROOT / "README.md").read_text()
-    for name, render in (("guidelines", guidelines_markdown), ("saw", saw_markdown)):
-        table = pd.read_csv(ROOT / "results" / "tables" / f"{name}.csv")
-        block = readme.split(f"<!-- {name}:start -->")[1].split(f"<!-- {name}:end -->")[0]
-        assert block.strip() == render(table).strip()

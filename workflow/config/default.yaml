@@ -54,14 +54,14 @@ setup_a:
     end_effector_mass_kg: 2.0            # chosen: carriage 1.2 kg, nut and screw reflected 0.4 kg, sensor and grip 0.4 kg
     belt_stiffness_n_per_m: 1.7e+6        # chosen: Fig. 3(a)'s "no count below 6 N" admits 1.2e6–2.4e6 N/m; geometric midpoint
     belt_damping_ratio: 0.03             # chosen: rubber timing belts damp their mode by a few %
-    friction_positive_n: 35.0            # chosen: tens of N for a 200 W ball-screw stage (see README); F_p > F_n as Fig. 4(a)
+    friction_positive_n: 35.0            # chosen: tens of N for a 200 W ball-screw stage (docs/model.md); F_p > F_n as Fig. 4(a)
     friction_negative_n: 25.0            # chosen: as above, asymmetric by ±5 N about 30 N
-    static_friction_positive_n: 52.5     # S_p = 1.5 F_p: the static/Coulomb ratio of Canudas de Wit et al. 1995 (IEEE TAC 40(3)) and Olsson et al. 1998; not a measurement of this stage (README)
+    static_friction_positive_n: 52.5     # S_p = 1.5 F_p: the static/Coulomb ratio of Canudas de Wit et al. 1995 (IEEE TAC 40(3)) and Olsson et al. 1998; not a measurement of this stage (docs/model.md)
     static_friction_negative_n: 37.5     # S_n = 1.5 F_n, as above
     stribeck_velocity_m_per_s: 0.001     # v_s of the same sources (1 mm/s)
     viscous_friction_n_s_per_m: 50.0     # chosen: Φ(v) = c v, straight as Fig. 4(a); 15 N at the hand's 0.3 m/s peak speed
     actuation_delay_ticks: 1             # a servo amplifier and bus apply tick k's command from tick k + 1
-    physics_substeps: 4                  # chosen by the convergence check (README): 0.25 ms PyBullet steps
+    physics_substeps: 4                  # chosen by the convergence check (docs/model.md): 0.25 ms PyBullet steps
   compensator:
     stiffness_n_per_m: 1.2e+6             # K, Sec. 5.1
     alpha_per_s: 20.0                    # α, Sec. 5.1
@@ -85,13 +85,13 @@ setup_b:
     joint_stiffness_nm_per_rad: [7.0e+4, 7.0e+4, 7.0e+4]  # chosen: K/K_j = 0.71 as Setup A's K/K_b; harmonic drives of this size 4–9e4 N m/rad
     joint_damping_ratio: 0.03                  # chosen: harmonic drives damp their joint mode by a few %
     friction_nm: [6.85, 9.56, 3.15]            # Sec. 5.2: F_p = F_n per joint
-    static_friction_nm: [10.275, 14.34, 4.725] # S = 1.5 F, as Setup A's (README): no harmonic-drive measurement in the sources at hand
+    static_friction_nm: [10.275, 14.34, 4.725] # S = 1.5 F, as Setup A's (docs/model.md): no harmonic-drive measurement in the sources at hand
     stribeck_velocity_rad_per_s: 0.0025        # chosen: Setup A's 1 mm/s at the grip's ~0.4 m radius
     actuation_delay_ticks: 1                   # as Setup A's
     viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # chosen: a straight symmetric Φ equal to the Coulomb level at 1 rad/s
     gravity_m_per_s2: 9.81                     # standard gravity
-    solver_inner_iterations: 10                # chosen: Bullet's default 1 lets the held arm creep by counts (README)
-    physics_substeps: 4                        # chosen by the convergence check (README): 2 diverges for case C; C alone is not converged at 4 (README)
+    solver_inner_iterations: 10                # chosen: Bullet's default 1 lets the held arm creep by counts (docs/model.md)
+    physics_substeps: 4                        # chosen by the convergence check (docs/model.md): 2 diverges for case C; C alone is not converged at 4
   compensator:
     stiffness_nm_per_rad: 5.0e+4               # K, Sec. 5.2
     alpha_per_s: 20.0                          # α, Sec. 5.2
@@ -127,12 +127,12 @@ hand:
   asynchrony_sd_fraction: 0.03           # Repp 2005: asynchrony SD a few % of the inter-onset interval
   endpoint_sd_m: 0.001                   # chosen: the marker is reached within about a millimetre
   hand_mass_kg: 1.0                      # issue #3: about 1 kg of hand and forearm moves with the grip
-  stiffness_n_per_m: 1000.0              # Mussa-Ivaldi 1985, Tsuji 1995: endpoint stiffness 100–1000 N/m; a firm grasp, the top of the range (README)
-  damping_n_s_per_m: 50.0                # Tsuji 1995: endpoint damping 5–50 N s/m; the top of the range, as the stiffness (README)
+  stiffness_n_per_m: 1000.0              # Mussa-Ivaldi 1985, Tsuji 1995: endpoint stiffness 100–1000 N/m; a firm grasp, the top of the range (docs/model.md)
+  damping_n_s_per_m: 50.0                # Tsuji 1995: endpoint damping 5–50 N s/m; the top of the range, as the stiffness (docs/model.md)
   correction_gain_n_per_m_s: 1000.0      # chosen: B_h K_h / (m K_v) ≥ 5 for either device's inertia m (sims/hand.py)
   correction_leak_s: 0.1                 # chosen: past the plan, the extra push is released within a reaction time
 
-panel:                                   # the claims over simulated experimenters and devices (sims.panel, analysis.panel; README "Panel")
+panel:                                   # the claims over simulated experimenters and devices (sims.panel, analysis.panel; docs/panel.md)
   members: 12                            # M = 12 members; member 0 is the configuration above (the paper-style run)
   seed: 0                                # chosen: the panel's own seed (its optimised Latin hypercube, sims.panel); member k's sessions use seed k
   keep_logs: false                       # members' session logs removed once their claims are written (member 0's are the run above)
@@ -161,7 +161,7 @@ panel:                                   # the claims over simulated experimente
     sensor_noise_sd_n: {low: 0.05, high: 0.2, scale: log}              # chosen: half to twice the reference's resolution class
     gravity_model_mass_error: {low: -0.05, high: 0.05}                 # chosen: a CAD or catalogue mass model of a cast arm is good to about 5 %, either way
 
-guidelines:                              # the paper's future work (sims.guidelines, analysis.guidelines; README "Guidelines")
+guidelines:                              # the paper's future work (sims.guidelines, analysis.guidelines; docs/guidelines.md)
   members: 12                            # the curves run on every member of the panel above (the maps on member 0 alone)
   saw_members: 12                        # the saw comparison on every member of the panel (about 1 min of sessions a member)
   sec5_cycles: 10                        # chosen: a sweep's Sec. 5 sessions are cut from 30 to 10 cycles (20 windows): a third of the cost; the saw comparison keeps 30

@@ -33,7 +33,8 @@ rule paper_claims:
 
 rule claims:
     """The claims table: the paper-style verdicts with the panel's beside them (analysis.panel):
-    results/claims.{csv,md}."""
+    results/claims.{csv,md}, and the verdict table the HTML report opens on
+    (report/verdicts.rst, included by workflow/report/workflow.rst)."""
     input:
         paper=R("tables/claims_paper.csv"),
         panel=R("tables/panel_claims.csv"),
@@ -42,6 +43,7 @@ rule claims:
     output:
         csv=report(R("claims.csv"), caption="../report/claims.rst", category="Claims"),
         md=R("claims.md"),
+        rst=report(R("report/verdicts.rst"), caption="../report/verdicts.rst", category="Claims"),
     log:
         R("claims.log"),
     script:

@@ -562,8 +562,8 @@ properties:
 
   guidelines:
     description: >
-      The paper's future work (sims.guidelines, analysis.guidelines; README
-      "Guidelines"): sweeps of the compensator's design parameters on member 0 (maps) and over
+      The paper's future work (sims.guidelines, analysis.guidelines;
+      docs/guidelines.md): sweeps of the compensator's design parameters on member 0 (maps) and over
       the panel's first members (curves), and PD_saw (the encoder-triggered saw-wave dither)
       against PD. Axes: stiffness_ratio K/K_b (K_b the belt's or joint 0's drive stiffness),
       dither_ratio R_d, alpha_per_s α (1/s), dither_frequency_hz Ω_d/2π (Hz),
@@ -651,8 +651,8 @@ properties:
             items: {type: number}
   panel:
     description: >
-      The panel of simulated experimenters and devices (sims.panel, analysis.panel; README
-      "Panel"): member 0 is the configuration itself, members 1 … M − 1 draw the parameters below
+      The panel of simulated experimenters and devices (sims.panel, analysis.panel;
+      docs/panel.md): member 0 is the configuration itself, members 1 … M − 1 draw the parameters below
       from an optimised Latin hypercube (sims.panel); each member runs every case with session seed = its number.
     type: object
     additionalProperties: false

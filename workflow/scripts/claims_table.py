@@ -3,7 +3,7 @@
 import pandas as pd
 
 from analysis.claims import RULE_TEXT
-from analysis.panel import claims_with_panel, panel_markdown
+from analysis.panel import claims_with_panel, panel_markdown, verdict_rst
 from sims.files import start_job, write_csv, write_text
 
 start_job(snakemake.log[0])
@@ -12,3 +12,4 @@ correlation = pd.read_csv(snakemake.input.correlation)
 table = claims_with_panel(read(snakemake.input.paper), read(snakemake.input.panel), correlation)
 write_csv(table, snakemake.output.csv, index=False)
 write_text(snakemake.output.md, panel_markdown(table, RULE_TEXT))
+write_text(snakemake.output.rst, verdict_rst(table))

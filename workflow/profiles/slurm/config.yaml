@@ -1,5 +1,5 @@
-# The workflow on a SLURM cluster, through Snakemake's executor plugin (README "Running on a
-# cluster"). Install the plugin once (the optional dependency group `cluster`, pinned in uv.lock):
+# The workflow on a SLURM cluster, through Snakemake's executor plugin (docs/cluster.md).
+# Install the plugin once (the optional dependency group `cluster`, pinned in uv.lock):
 #   uv sync --group cluster
 # then, on the cluster's login node, in this folder:
 #   uv run --group cluster snakemake --profile workflow/profiles/slurm
@@ -10,7 +10,7 @@
 # (replace slurm-no-account with default-resources: slurm_account: <name>).
 #
 # Resources, measured on this workstation (2 cores, 24 GiB; `uv run python -m sims.bench` and the
-# job times and peak RSS of a full local run, README "Running on a cluster"), each with a margin:
+# job times and peak RSS of a full local run, docs/cluster.md), each with a margin:
 # memory about twice the measured peak, runtime (minutes) at least three times the measured wall
 # time and never below 5, since a job killed at its limit costs more than a generous limit.
 
@@ -45,7 +45,7 @@ set-resources:
     runtime: 5                       # 3.5 s (job times of a full run)
   guidelines_batch:
     mem_mb: 1500                     # one session at a time, in memory (no log): a Setup B session's 603 MB
-    runtime: 25                      # the longest batch, Setup B's 42-point α × R_d map of 10-cycle sessions: 421 s on 2 busy cores (README, Guidelines)
+    runtime: 25                      # the longest batch, Setup B's 42-point α × R_d map of 10-cycle sessions: 421 s on 2 busy cores (docs/guidelines.md)
 
 # Short jobs go to the scheduler together, not one two-second job each: a group's connected jobs
 # run as one SLURM job, and group-components packs that many unconnected ones into it.

@@ -1,0 +1,121 @@
+"""The numeric tables of the documentation (docs/*.md), rendered as Markdown from the committed
+CSVs, so that a test holds each page's table equal to what the results say.
+
+Each function takes the CSV(s) as pandas DataFrames and returns the table's Markdown, one line a
+row; the pages hold them between ``<!-- name:start -->`` and ``<!-- name:end -->`` markers.
+"""
+
+from __future__ import annotations
+
+import pandas as pd
+
+__all__ = [
+    "DIRECTIONS",
+    "fmt_p",
+    "identified_markdown",
+    "sec5_summary_markdown",
+    "sec5_ttests_markdown",
+    "sec6_summary_markdown",
+]
+
+#: The Sec. 5 tables' columns: (setup, direction), in the order the figures show them.
+DIRECTIONS = (("A", "+x"), ("A", "-x"), ("B", "+x"), ("B", "+y"), ("B", "-x"), ("B", "-y"))
+#: The t-test comparisons the Sec. 5 page shows, (first case, second case).
+COMPARISONS = (("P", "PD"), ("C", "CD"), ("C", "P"), ("NC", "PD"), ("CD", "PD"))
+
+
+def _minus(text: str) -> str:
+    return text.replace("-", "−")
+
+
+def _header(first: str) -> list[str]:
+    cells = [first, *(f"{s} {_minus(d)}" for s, d in DIRECTIONS)]
+    return ["| " + " | ".join(cells) + " |", "|---" * len(cells) + "|"]
+
+
+def fmt_p(p: float) -> str:
+    """A p-value as the pages print it: three decimals from 0.001 up, else one significant digit
+    (``3e-4``, ``8e-67``)."""
+    if p >= 0.001:
+        return f"{p:.3f}"
+    mantissa, exponent = f"{p:.0e}".split("e")
+    return f"{mantissa}e{int(exponent)}"
+
+
+def sec5_summary_markdown(summary: pd.DataFrame) -> str:
+    """Peak external force, mean ± sd (N), a row per case and a column per setup and direction
+    (``summary``: ``results/tables/{A,B}_summary.csv`` concatenated)."""
+    s = summary.set_index(["setup", "case", "direction"])
+    lines = _header("case")
+    for case in dict.fromkeys(summary["case"]):
+        cells = [
+            f"{s.loc[(st, case, d), 'mean']:.1f} ± {s.loc[(st, case, d), 'sd']:.1f}"
+            for st, d in DIRECTIONS
+        ]
+        lines.append(f"| {case} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def sec5_ttests_markdown(ttests: pd.DataFrame) -> str:
+    """Student's p of each comparison of :data:`COMPARISONS` per setup and direction
+    (``ttests``: ``results/tables/{A,B}_ttests.csv`` concatenated), noting where the second case's
+    mean is the higher."""
+    t = ttests.set_index(["setup", "direction", "case_a", "case_b"])
+    lines = _header("comparison")
+    for a, b in COMPARISONS:
+        cells = []
+        for setup, d in DIRECTIONS:
+            row = t.loc[(setup, d, a, b)]
+            note = f" ({b} higher)" if row["mean_b"] > row["mean_a"] else ""
+            cells.append(fmt_p(float(row["p_student"])) + note)
+        lines.append(f"| {a} vs {b} | " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+#: How the Sec. 6.2 cases are named on the pages.
+SEC6_NAMES = {"alpha_N": "α_N", "alpha_H": "α_H", "algFC2": "algFC2"}
+
+
+def sec6_summary_markdown(summary: pd.DataFrame) -> str:
+    """Sec. 6.2's movements a row per setup and case: peak f_e (N) and hold travel (mm), mean ±
+    sd, and the holds at rest by the encoder and by the end-effector (``summary``:
+    ``results/tables/{A,B}_sec6_summary.csv`` concatenated)."""
+    lines = [
+        "| | peak f_e (N) | hold travel (mm) | at rest (encoder / end-effector) |",
+        "|---|---|---|---|",
+    ]
+    for r in summary.itertuples(index=False):
+        force = f"{r.peak_force_n_mean:.1f} ± {r.peak_force_n_sd:.1f}"
+        travel = f"{1e3 * r.hold_travel_m_mean:.2f} ± {1e3 * r.hold_travel_m_sd:.2f}"
+        rest = f"{r.at_rest_encoder}/{r.n}, {r.at_rest_end_effector}/{r.n}"
+        lines.append(
+            f"| {r.setup}, {SEC6_NAMES.get(r.case, r.case)} | {force} | {travel} | {rest} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
+def _signed_pct(x: float) -> str:
+    return _minus(f"{x:+.1f} %")
+
+
+def identified_markdown(identified: pd.DataFrame) -> str:
+    """Identified against true friction a row per joint (``identified``:
+    ``results/tables/identified_vs_true.csv``): F_p and F_n true → identified (N on A, N m on B)
+    with the error, Φ's largest error over the identified speed range, and how far the identified
+    Coulomb levels lie below the true breakaway levels."""
+    lines = [
+        "| | F_p true → identified | F_n true → identified | Φ max error (% of its range) "
+        "| breakaway S_p / S_n (true) → identified F_p / F_n below it |",
+        "|---|---|---|---|---|",
+    ]
+    for r in identified.itertuples(index=False):
+        name = "A" if r.setup == "A" else f"B joint {r.joint}"
+        unit, speed = ("N", "m/s") if r.setup == "A" else ("N m", "rad/s")
+        fp = f"{r.F_p_true:.4g} → {r.F_p_identified:.4g} {unit} ({_signed_pct(r.F_p_error_pct)})"
+        fn = f"{r.F_n_true:.4g} → {r.F_n_identified:.4g} {unit} ({_signed_pct(r.F_n_error_pct)})"
+        phi = f"{r.phi_max_error_pct_of_range:.1f} % over ±{r.velocity_range:.2f} {speed}"
+        below = f"{r.S_p_true:.3g} / {r.S_n_true:.3g} {unit} → " + _minus(
+            f"{r.F_p_identified_vs_S_p_pct:.0f} % / {r.F_n_identified_vs_S_n_pct:.0f} %"
+        )
+        lines.append(f"| {name} | {fp} | {fn} | {phi} | {below} |")
+    return "\n".join(lines) + "\n"

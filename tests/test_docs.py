@@ -1,0 +1,139 @@
+"""The README and docs/ against the committed results: every numeric table between
+``<!-- name:start -->`` and ``<!-- name:end -->`` markers is what the committed CSVs render to, the
+verdict table fits on a screen, and every link resolves inside the repository."""
+
+import re
+import unicodedata
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from analysis.docs_tables import (
+    identified_markdown,
+    sec5_summary_markdown,
+    sec5_ttests_markdown,
+    sec6_summary_markdown,
+)
+from analysis.guidelines import guidelines_markdown, saw_markdown
+from analysis.panel import members_markdown, summary_markdown, verdict_markdown, verdict_sentence
+from analysis.realism import markdown as realism_markdown
+
+ROOT = Path(__file__).resolve().parents[1]
+TABLES = ROOT / "results" / "tables"
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+
+
+def _block(page: str, name: str) -> str:
+    text = (ROOT / page).read_text(encoding="utf-8")
+    assert f"<!-- {name}:start -->" in text, f"{page} has no {name} block"
+    return text.split(f"<!-- {name}:start -->")[1].split(f"<!-- {name}:end -->")[0].strip()
+
+
+def _claims() -> pd.DataFrame:
+    return pd.read_csv(ROOT / "results" / "claims.csv", dtype=str, keep_default_na=False)
+
+
+def _both(kind: str) -> pd.DataFrame:
+    frames = [pd.read_csv(TABLES / f"{setup}_{kind}.csv") for setup in "AB"]
+    return pd.concat(frames, ignore_index=True)
+
+
+def _realism() -> str:
+    table = pd.read_csv(TABLES / "realism.csv", keep_default_na=False)
+    table["changed_vs_ideal"] = table["changed_vs_ideal"].astype(str) == "True"
+    return realism_markdown(table)
+
+
+#: (page, block, the Markdown the committed results render to).
+BLOCKS = {
+    "verdicts": ("README.md", lambda: verdict_markdown(_claims())),
+    "verdict-sentence": ("README.md", lambda: verdict_sentence(_claims())),
+    "panel": ("docs/panel.md", lambda: summary_markdown(_claims())),
+    "members": (
+        "docs/panel.md",
+        lambda: members_markdown(pd.read_csv(TABLES / "panel_members.csv", keep_default_na=False)),
+    ),
+    "realism": ("docs/realism.md", _realism),
+    "guidelines": (
+        "docs/guidelines.md",
+        lambda: guidelines_markdown(pd.read_csv(TABLES / "guidelines.csv")),
+    ),
+    "saw": ("docs/guidelines.md", lambda: saw_markdown(pd.read_csv(TABLES / "saw.csv"))),
+    "sec5-summary": ("docs/sec5.md", lambda: sec5_summary_markdown(_both("summary"))),
+    "sec5-ttests": ("docs/sec5.md", lambda: sec5_ttests_markdown(_both("ttests"))),
+    "sec6-summary": ("docs/sec6.md", lambda: sec6_summary_markdown(_both("sec6_summary"))),
+    "identified": (
+        "docs/identification.md",
+        lambda: identified_markdown(pd.read_csv(TABLES / "identified_vs_true.csv")),
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BLOCKS))
+def test_a_table_of_the_docs_is_the_committed_results(name):
+    page, render = BLOCKS[name]
+    assert _block(page, name) == render().strip(), f"{page}: regenerate the {name} block"
+
+
+def test_every_marked_block_is_checked():
+    for page in PAGES:
+        names = re.findall(r"<!-- ([\w-]+):start -->", page.read_text(encoding="utf-8"))
+        assert set(names) <= set(BLOCKS), f"{page.name}: {set(names) - set(BLOCKS)} unchecked"
+
+
+def test_the_readme_fits_on_a_few_screens_and_its_verdict_table_on_one():
+    assert len((ROOT / "README.md").read_text(encoding="utf-8").splitlines()) <= 250
+    header = _block("README.md", "verdicts").splitlines()[0]
+    assert header.count("|") - 1 <= 8
+
+
+def test_results_claims_md_opens_on_the_verdict_table():
+    text = (ROOT / "results" / "claims.md").read_text(encoding="utf-8")
+    first_table = text[text.index("| id |") :].split("\n\n")[0].strip()
+    assert first_table == verdict_markdown(_claims()).strip()
+
+
+def _anchor(heading: str) -> str:
+    """GitHub's anchor of a Markdown heading: lower case, punctuation dropped, spaces to '-'."""
+    text = heading.strip().lower()
+    kept = "".join(c for c in text if c in " -_" or unicodedata.category(c)[0] in "LN")
+    return kept.replace(" ", "-")
+
+
+def _anchors(path: Path) -> set[str]:
+    text = path.read_text(encoding="utf-8")
+    text = re.sub(r"```.*?```", "", text, flags=re.S)
+    return {_anchor(m) for m in re.findall(r"^#+ (.+)$", text, flags=re.M)}
+
+
+LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.relative_to(ROOT).as_posix())
+def test_every_link_resolves_inside_the_repository(page):
+    text = re.sub(r"```.*?```", "", page.read_text(encoding="utf-8"), flags=re.S)
+    for target in LINK.findall(text):
+        if re.match(r"^[a-z]+://", target):
+            continue  # a web page: not checked offline
+        path, _, fragment = target.partition("#")
+        resolved = (page.parent / path).resolve() if path else page
+        assert resolved.is_relative_to(ROOT), f"{page.name}: {target} leaves the repository"
+        assert resolved.exists(), f"{page.name}: {target} does not exist"
+        if fragment and resolved.suffix == ".md":
+            assert fragment in _anchors(resolved), f"{page.name}: no heading for #{fragment}"
+
+
+def test_the_anchor_rule_matches_githubs_on_known_headings():
+    """Known answers of GitHub's anchors (as it renders these headings)."""
+    assert _anchor("How firm these verdicts are") == "how-firm-these-verdicts-are"
+    assert _anchor("Results at a glance") == "results-at-a-glance"
+    assert _anchor("algFC2: on-line α (23)") == "algfc2-on-line-α-23"
+    assert _anchor("Setup A") == "setup-a"
+
+
+def test_nothing_names_a_folder_outside_the_repository():
+    """A clone stands alone: no page refers to the project's surroundings."""
+    for page in PAGES:
+        text = page.read_text(encoding="utf-8")
+        assert "../shared" not in text and "READING-NOTES" not in text, page.name
