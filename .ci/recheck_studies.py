@@ -43,8 +43,10 @@ DERIVED = [
     "tables/panel_verdicts.csv",
     "tables/panel_claims.csv",
     "tables/panel_correlation.csv",
+    "tables/panel_power.csv",
     "claims.csv",
     "claims.md",
+    "report/verdicts.rst",
     "tables/realism.csv",
 ]
 #: The same for the guidelines, made from every batch's rows (where all of them are committed).

@@ -13,6 +13,7 @@ __all__ = [
     "DIRECTIONS",
     "fmt_p",
     "identified_markdown",
+    "power_markdown",
     "sec5_summary_markdown",
     "sec5_ttests_markdown",
     "sec6_summary_markdown",
@@ -118,4 +119,22 @@ def identified_markdown(identified: pd.DataFrame) -> str:
             f"{r.F_p_identified_vs_S_p_pct:.0f} % / {r.F_n_identified_vs_S_n_pct:.0f} %"
         )
         lines.append(f"| {name} | {fp} | {fn} | {phi} | {below} |")
+    return "\n".join(lines) + "\n"
+
+
+def power_markdown(power: pd.DataFrame) -> str:
+    """The panel's power table (``power``: ``results/tables/panel_power.csv``): per claim the
+    inequality that sets the number, the way the pilot points, its d_z, the members a paired test
+    needs for 80 % power at the claim's threshold, and whether the pilot already decided it."""
+    lines = [
+        "| id | deciding inequality | the pilot points to | pilot d_z | members needed "
+        "| smallest d_z the cap detects | decided by the pilot |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in power.itertuples(index=False):
+        d_z = "∞ (no spread)" if abs(r.d_z) > 1e6 else _minus(f"{r.d_z:+.2f}")
+        decided = f"yes ({r.pilot_verdict}, {r.pilot_members} members)" if r.decided else "no"
+        cells = [r.id, r.inequality, r.pilot_direction, d_z, str(r.members_needed)]
+        cells += [f"{r.d_z_detectable_at_cap:.2f}", decided]
+        lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

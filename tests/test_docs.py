@@ -11,6 +11,7 @@ import pytest
 
 from analysis.docs_tables import (
     identified_markdown,
+    power_markdown,
     sec5_summary_markdown,
     sec5_ttests_markdown,
     sec6_summary_markdown,
@@ -55,6 +56,12 @@ BLOCKS = {
         lambda: members_markdown(pd.read_csv(TABLES / "panel_members.csv", keep_default_na=False)),
     ),
     "realism": ("docs/realism.md", _realism),
+    "power": (
+        "docs/panel.md",
+        lambda: power_markdown(
+            pd.read_csv(TABLES / "panel_power.csv", dtype={"members_needed": str})
+        ),
+    ),
     "guidelines": (
         "docs/guidelines.md",
         lambda: guidelines_markdown(pd.read_csv(TABLES / "guidelines.csv")),

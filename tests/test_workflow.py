@@ -98,6 +98,8 @@ def test_the_panel_ran_with_its_logs_removed(smoke):
     assert {"panel_share", "panel_ci", "panel_verdict", "panel_p", "decided_by"} <= set(claims)
     paper = pd.read_csv(smoke / "tables" / "claims_paper.csv", keep_default_na=False)
     assert claims[paper.columns].equals(paper)  # the paper-style columns are member 0's
+    power = pd.read_csv(smoke / "tables" / "panel_power.csv", dtype={"members_needed": str})
+    assert list(power["id"]) == list(claims["id"]) and set(power["pilot_members"]) <= {1, 2}
     for name in ("panel_verdicts", "panel_correlation"):
         assert (smoke / "figures" / f"{name}.png").stat().st_size > 10_000
     member = smoke / "panel" / "m01"

@@ -136,6 +136,7 @@ panel:                                   # the claims over simulated experimente
   members: 12                            # M = 12 members; member 0 is the configuration above (the paper-style run)
   seed: 0                                # chosen: the panel's own seed (its optimised Latin hypercube, sims.panel); member k's sessions use seed k
   keep_logs: false                       # members' session logs removed once their claims are written (member 0's are the run above)
+  max_members: 48                        # chosen: the cap of the power table (tables/panel_power.csv): a claim needing more members than this to reach 80 % power at its own p threshold is reported as "> 48" (4 × today's panel, about 1.5 h on 2 cores)
   parameters:                            # each drawn uniformly on [low, high] (scale log: uniformly in its logarithm); sources:
     hand_stiffness_n_per_m: {low: 400.0, high: 1000.0, scale: log}    # Mussa-Ivaldi 1985, Tsuji 1995: 100–1000 N/m; a firm grasp of the grip, the upper part of the range, so that with the lowest damping and the highest correction gain below the hand keeps B_h K_h / (m K_v) ≥ 2 on Setup A (m ≈ 5 kg with the hand; sims/hand.py)
     hand_damping_n_s_per_m: {low: 25.0, high: 50.0, scale: log}       # Tsuji 1995: 5–50 N s/m; the upper part, for the same reasons

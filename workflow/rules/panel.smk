@@ -56,8 +56,9 @@ rule panel_outcome:
 
 
 rule panel_table:
-    """The members' parameters and outcomes, their verdicts, the panel's claims and the rank
-    correlations of each claim's margin with each parameter (analysis.panel)."""
+    """The members' parameters and outcomes, their verdicts, the panel's claims, the rank
+    correlations of each claim's margin with each parameter (analysis.panel), and the members each
+    claim needs for 80 % power with this panel as the pilot (analysis.power)."""
     input:
         outcomes=expand(R("panel/m{member}/outcome.json"), member=PANEL_IDS),
         code=code("analysis"),
@@ -66,10 +67,12 @@ rule panel_table:
         verdicts=R("tables/panel_verdicts.csv"),
         claims=R("tables/panel_claims.csv"),
         correlation=R("tables/panel_correlation.csv"),
+        power=R("tables/panel_power.csv"),
     log:
         R("tables/panel_table.log"),
     params:
         members=PANEL_MEMBERS,
+        max_members=config["panel"]["max_members"],
     script:
         "../scripts/panel_table.py"
 

@@ -664,6 +664,15 @@ properties:
         minimum: 1
         maximum: 1000
         default: 12
+      max_members:
+        description: >
+          The cap of the panel's power table (tables/panel_power.csv, analysis.power): the
+          members each claim's paired test needs for 80 % power at its own p threshold, with this
+          panel as the pilot, are reported up to this number and as "> max_members" above it.
+        type: integer
+        minimum: 2
+        maximum: 100000
+        default: 48
       seed:
         description: Seed of the panel's design (scipy.stats.qmc.LatinHypercube).
         type: integer

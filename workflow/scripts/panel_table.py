@@ -4,6 +4,7 @@ import json
 from pathlib import Path
 
 from analysis.panel import correlations, members_table, panel_claims, read_outcomes
+from analysis.power import pilot_power
 from sims.files import start_job, write_csv
 from sims.panel import PARAMETERS, members_frame
 
@@ -14,6 +15,9 @@ verdicts, quantities = read_outcomes(outcomes)
 out = snakemake.output
 write_csv(members, out.members, index=False)
 write_csv(verdicts, out.verdicts, index=False)
-write_csv(panel_claims(verdicts, quantities, members), out.claims, index=False)
+claims = panel_claims(verdicts, quantities, members)
+write_csv(claims, out.claims, index=False)
+power = pilot_power(verdicts, quantities, claims, snakemake.params.max_members)
+write_csv(power, out.power, index=False, float_format="%.6g")
 devices = {name: p.device for name, p in PARAMETERS.items()}
 write_csv(correlations(quantities, members, devices), out.correlation, index=False)

@@ -1,0 +1,84 @@
+"""The panel's power analysis (analysis.power): known answers of the paired t-test's sample size,
+its invariants, and how a claim's number of members is chosen from its inequalities."""
+
+import math
+
+import numpy as np
+import pandas as pd
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from analysis.power import detectable_effect, effect_size, members_needed, paired_power, power_table
+
+
+def test_members_needed_matches_gpower():
+    """G*Power 3.1, "Means: difference between two dependent means (matched pairs)", two tails,
+    α = 0.05, power 0.80: d_z 0.2 → 199 pairs, 0.5 → 34, 0.8 → 15 (Faul et al. 2007; Cohen's
+    small, medium and large effects)."""
+    assert members_needed(0.2, 0.05) == 199
+    assert members_needed(0.5, 0.05) == 34
+    assert members_needed(0.8, 0.05) == 15
+    assert members_needed(-0.5, 0.05) == 34  # two-sided: the sign does not matter
+    assert math.isclose(paired_power(0.5, 34, 0.05), 0.8078, abs_tol=5e-4)
+
+
+def test_the_detectable_effect_inverts_the_number_of_members():
+    """34 pairs detect d_z 0.5 at α = 0.05 (G*Power, above): the detectable effect is just below."""
+    d = detectable_effect(34, 0.05)
+    assert 0.48 < d <= 0.5 and members_needed(d, 0.05) == 34
+
+
+def test_no_effect_needs_no_number_and_a_constant_difference_two():
+    assert members_needed(0.0, 0.05) is None
+    assert members_needed(math.inf, 0.001) == 2
+    assert members_needed(0.05, 0.05, cap=48) is None  # about 3,100 needed: over the cap
+
+
+@settings(max_examples=50, deadline=None)
+@given(st.floats(0.15, 3.0), st.sampled_from([0.05, 0.001]))
+def test_the_number_is_the_first_with_enough_power(d_z, alpha):
+    n = members_needed(d_z, alpha)
+    assert paired_power(d_z, n, alpha) >= 0.8
+    assert n == 2 or paired_power(d_z, n - 1, alpha) < 0.8
+    assert members_needed(d_z * 1.5, alpha) <= n  # a larger effect never needs more
+    assert members_needed(d_z, alpha / 10) >= n  # nor a stricter threshold fewer
+
+
+def test_effect_size_known_answers():
+    mean, d_z = effect_size(np.array([1.0, 2.0, 3.0]), np.array([2.0, 4.0, 6.0]))
+    assert mean == 2.0 and math.isclose(d_z, 2.0)  # differences 1, 2, 3: sd 1
+    assert effect_size(np.zeros(3), np.full(3, 0.5)) == (0.5, math.inf)
+    assert effect_size(np.ones(3), np.ones(3)) == (0.0, 0.0)
+
+
+def _quantities(claim, where, low, high):
+    rows = []
+    for m, (lo, hi) in enumerate(zip(low, high, strict=True)):
+        rows.append(
+            {"member": m, "id": claim, "where": where, "low": "a", "high": "b"}
+            | {"low_value": lo, "high_value": hi}
+        )
+    return rows
+
+
+def test_a_claim_needs_its_hardest_inequality_to_hold_and_its_easiest_against():
+    rng = np.random.default_rng(0)
+    base = rng.normal(size=12)
+    rows = _quantities("X", "+x", base, base + 0.3 + rng.normal(scale=0.3, size=12))
+    rows += _quantities("X", "-x", base, base + 0.3 + rng.normal(scale=1.0, size=12))
+    rows += _quantities("Y", "+x", base, base - 1.0 + rng.normal(scale=0.5, size=12))
+    rows += _quantities("Y", "-x", base, base - 1.0 + rng.normal(scale=2.0, size=12))
+    q = pd.DataFrame(rows)
+    table = power_table(
+        q,
+        {"X": {"p_hold": 0.05}, "Y": {}},
+        {"X": "inconclusive", "Y": "does not hold"},
+        {"X": 12, "Y": 12},
+        cap=48,
+    ).set_index("id")
+    assert table.loc["X", "inequality"].startswith("-x")  # the noisier, needing more
+    assert table.loc["X", "pilot_direction"] == "holds" and not table.loc["X", "decided"]
+    assert table.loc["Y", "inequality"].startswith("+x")  # the clearer one against suffices
+    assert table.loc["Y", "pilot_direction"] == "does not hold" and table.loc["Y", "decided"]
+    needed = {i: table.loc[i, "members_needed"] for i in "XY"}
+    assert int(needed["Y"]) < int(needed["X"].lstrip("> "))
