@@ -125,16 +125,14 @@ def identified_markdown(identified: pd.DataFrame) -> str:
 def power_markdown(power: pd.DataFrame) -> str:
     """The panel's power table (``power``: ``results/tables/panel_power.csv``): per claim the
     inequality that sets the number, the way the pilot points, its d_z, the members a paired test
-    needs for 80 % power at the claim's threshold, and whether the pilot already decided it."""
+    needs for 80 % power at the claim's threshold, and how firm the verdict is."""
     lines = [
         "| id | deciding inequality | the pilot points to | pilot d_z | members needed "
-        "| smallest d_z the cap detects | decided by the pilot |",
-        "|---|---|---|---|---|---|---|",
+        "| how firm |",
+        "|---|---|---|---|---|---|",
     ]
     for r in power.itertuples(index=False):
         d_z = "∞ (no spread)" if abs(r.d_z) > 1e6 else _minus(f"{r.d_z:+.2f}")
-        decided = f"yes ({r.pilot_verdict}, {r.pilot_members} members)" if r.decided else "no"
-        cells = [r.id, r.inequality, r.pilot_direction, d_z, str(r.members_needed)]
-        cells += [f"{r.d_z_detectable_at_cap:.2f}", decided]
+        cells = [r.id, r.inequality, r.pilot_direction, d_z, str(r.members_needed), r.robustness]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"

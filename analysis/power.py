@@ -29,6 +29,7 @@ __all__ = [
     "paired_power",
     "pilot_power",
     "power_table",
+    "robustness",
 ]
 
 #: The power a panel should have to detect the pilot's effect (the usual 80 %).
@@ -157,11 +158,39 @@ def power_table(
     return pd.DataFrame(rows)
 
 
-def pilot_power(verdicts: pd.DataFrame, quantities: pd.DataFrame, claims: pd.DataFrame, cap: int):
-    """:func:`power_table` of a pilot panel: ``verdicts`` and ``quantities`` of its members
-    (:func:`analysis.panel.read_outcomes`; a member that lost a claim's device is left out of that
-    claim, as the panel's test leaves it out) and ``claims``
-    (:func:`analysis.panel.panel_claims`), in the claims' order."""
+def robustness(row: Mapping, n_holds: int, deciding: str, cap: int) -> str:
+    """How firm a claim's panel verdict is: ``decided`` (the panel verdict holds or does not
+    hold), ``split`` (members' own verdicts differ) with the drawn unknown that decides it named
+    (or none found), or ``undecided``, with the members that would decide it or, above the cap,
+    the smallest effect the cap would detect (``row``: a :func:`power_table` row)."""
+    verdict, n = row["pilot_verdict"], int(row["pilot_members"])
+    if row["decided"]:
+        return f"decided: {verdict}"
+    over = row["members_needed"].startswith(">")
+    more = (
+        f"more than {cap} members would be needed: {cap} would show at most that there is no "
+        f"effect of d_z ≥ {row['d_z_detectable_at_cap']:.2f}"
+        if over
+        else f"about {row['members_needed']} members would decide it"
+    )
+    if 0 < n_holds < n:
+        who = deciding if deciding not in ("", "none") else "no deciding unknown found"
+        return f"split ({n_holds}/{n} hold; {who}); {more}"
+    return f"{'undecided at the cap' if over else 'undecided'} ({n_holds}/{n} hold); {more}"
+
+
+def pilot_power(
+    verdicts: pd.DataFrame,
+    quantities: pd.DataFrame,
+    claims: pd.DataFrame,
+    cap: int,
+    deciding: Mapping[str, str] | None = None,
+) -> pd.DataFrame:
+    """:func:`power_table` of a pilot panel, with each claim's :func:`robustness`: ``verdicts``
+    and ``quantities`` of its members (:func:`analysis.panel.read_outcomes`; a member that lost a
+    claim's device is left out of that claim, as the panel's test leaves it out), ``claims``
+    (:func:`analysis.panel.panel_claims`) and ``deciding``, the unknowns that decide each claim
+    (:func:`analysis.panel.decided_by`), in the claims' order."""
     counted = []
     for claim_id, v in verdicts.groupby("id", sort=False):
         complete = set(v.loc[v["verdict"] != LOST, "member"])
@@ -176,4 +205,11 @@ def pilot_power(verdicts: pd.DataFrame, quantities: pd.DataFrame, claims: pd.Dat
         cap,
     )
     order = {i: k for k, i in enumerate(claims["id"])}
-    return table.sort_values("id", key=lambda c: c.map(order)).reset_index(drop=True)
+    table = table.sort_values("id", key=lambda c: c.map(order)).reset_index(drop=True)
+    holds = dict(zip(claims["id"], claims["n_holds"], strict=True))
+    deciding = deciding or {}
+    table["robustness"] = [
+        robustness(r, int(holds[r["id"]]), deciding.get(r["id"], "none"), cap)
+        for _, r in table.iterrows()
+    ]
+    return table

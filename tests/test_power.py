@@ -8,7 +8,14 @@ import pandas as pd
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from analysis.power import detectable_effect, effect_size, members_needed, paired_power, power_table
+from analysis.power import (
+    detectable_effect,
+    effect_size,
+    members_needed,
+    paired_power,
+    power_table,
+    robustness,
+)
 
 
 def test_members_needed_matches_gpower():
@@ -82,3 +89,19 @@ def test_a_claim_needs_its_hardest_inequality_to_hold_and_its_easiest_against():
     assert table.loc["Y", "pilot_direction"] == "does not hold" and table.loc["Y", "decided"]
     needed = {i: table.loc[i, "members_needed"] for i in "XY"}
     assert int(needed["Y"]) < int(needed["X"].lstrip("> "))
+
+
+def test_robustness_names_decided_split_and_undecided_claims():
+    row = {"pilot_verdict": "holds", "pilot_members": 12, "decided": True}
+    row |= {"members_needed": "6", "d_z_detectable_at_cap": 0.41}
+    assert robustness(row, 12, "none", 48) == "decided: holds"
+    row |= {"pilot_verdict": "inconclusive", "decided": False, "members_needed": "38"}
+    assert robustness(row, 5, "actuation_delay_ticks ρ -0.82", 48) == (
+        "split (5/12 hold; actuation_delay_ticks ρ -0.82); about 38 members would decide it"
+    )
+    assert robustness(row, 5, "none", 48).startswith("split (5/12 hold; no deciding unknown found)")
+    row |= {"members_needed": "> 48"}
+    assert robustness(row, 0, "none", 48) == (
+        "undecided at the cap (0/12 hold); more than 48 members would be needed: 48 would show "
+        "at most that there is no effect of d_z ≥ 0.41"
+    )

@@ -3,7 +3,7 @@
 import json
 from pathlib import Path
 
-from analysis.panel import correlations, members_table, panel_claims, read_outcomes
+from analysis.panel import correlations, decided_by, members_table, panel_claims, read_outcomes
 from analysis.power import pilot_power
 from sims.files import start_job, write_csv
 from sims.panel import PARAMETERS, members_frame
@@ -17,7 +17,9 @@ write_csv(members, out.members, index=False)
 write_csv(verdicts, out.verdicts, index=False)
 claims = panel_claims(verdicts, quantities, members)
 write_csv(claims, out.claims, index=False)
-power = pilot_power(verdicts, quantities, claims, snakemake.params.max_members)
-write_csv(power, out.power, index=False, float_format="%.6g")
 devices = {name: p.device for name, p in PARAMETERS.items()}
-write_csv(correlations(quantities, members, devices), out.correlation, index=False)
+correlation = correlations(quantities, members, devices)
+write_csv(correlation, out.correlation, index=False)
+deciding = decided_by(correlation).to_dict() if len(correlation) else {}
+power = pilot_power(verdicts, quantities, claims, snakemake.params.max_members, deciding)
+write_csv(power, out.power, index=False, float_format="%.6g")
