@@ -115,6 +115,7 @@ rule all:
         R("claims.csv"),
         figure("panel_verdicts"),
         figure("panel_correlation"),
+        figure("panel_share"),
 
 
 rule paper:
@@ -129,6 +130,7 @@ rule panel:
         R("tables/panel_claims.csv"),
         figure("panel_verdicts"),
         figure("panel_correlation"),
+        figure("panel_share"),
 
 
 rule realism:

@@ -20,6 +20,7 @@ import pandas as pd
 from scipy import stats
 
 from analysis.claims import CLAIMS, LOST
+from analysis.panel import wilson_interval
 
 __all__ = [
     "POWER",
@@ -30,6 +31,7 @@ __all__ = [
     "pilot_power",
     "power_table",
     "robustness",
+    "share_by_members",
 ]
 
 #: The power a panel should have to detect the pilot's effect (the usual 80 %).
@@ -213,3 +215,24 @@ def pilot_power(
         for _, r in table.iterrows()
     ]
     return table
+
+
+def share_by_members(verdicts: pd.DataFrame) -> pd.DataFrame:
+    """Each claim's share of members whose own verdict holds, with its 95 % Wilson interval,
+    over the first k members (0 … k − 1) for k = 1 … M: how the share settles as the panel grows
+    (``verdicts``: member, id, verdict; a lost member is left out of its claims). Columns: id,
+    members (k), n (counted), holds, share, ci_low, ci_high."""
+    rows = []
+    for claim_id, v in verdicts.groupby("id", sort=False):
+        v = v.sort_values("member")
+        counted = (v["verdict"] != LOST).to_numpy()
+        holds = (v["verdict"] == "holds").to_numpy()
+        for k in range(1, len(v) + 1):
+            n, h = int(counted[:k].sum()), int(holds[:k].sum())
+            low, high = wilson_interval(h, n)
+            share = h / n if n else math.nan
+            rows.append(
+                {"id": claim_id, "members": k, "n": n, "holds": h, "share": share}
+                | {"ci_low": low, "ci_high": high}
+            )
+    return pd.DataFrame(rows)

@@ -15,6 +15,7 @@ from analysis.power import (
     paired_power,
     power_table,
     robustness,
+    share_by_members,
 )
 
 
@@ -105,3 +106,18 @@ def test_robustness_names_decided_split_and_undecided_claims():
         "undecided at the cap (0/12 hold); more than 48 members would be needed: 48 would show "
         "at most that there is no effect of d_z ≥ 0.41"
     )
+
+
+def test_the_share_settles_over_the_first_members_and_a_lost_one_is_left_out():
+    verdicts = pd.DataFrame(
+        {
+            "member": [0, 1, 2, 3],
+            "id": ["X"] * 4,
+            "verdict": ["holds", "inconclusive", "lost", "holds"],
+        }
+    )
+    s = share_by_members(verdicts)
+    assert list(s["members"]) == [1, 2, 3, 4]
+    assert list(s["n"]) == [1, 2, 2, 3] and list(s["holds"]) == [1, 1, 1, 2]
+    assert s["share"].iloc[-1] == 2 / 3
+    assert (s["ci_low"] <= s["share"]).all() and (s["share"] <= s["ci_high"]).all()

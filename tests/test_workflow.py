@@ -100,7 +100,7 @@ def test_the_panel_ran_with_its_logs_removed(smoke):
     assert claims[paper.columns].equals(paper)  # the paper-style columns are member 0's
     power = pd.read_csv(smoke / "tables" / "panel_power.csv", dtype={"members_needed": str})
     assert list(power["id"]) == list(claims["id"]) and set(power["pilot_members"]) <= {1, 2}
-    for name in ("panel_verdicts", "panel_correlation"):
+    for name in ("panel_verdicts", "panel_correlation", "panel_share"):
         assert (smoke / "figures" / f"{name}.png").stat().st_size > 10_000
     member = smoke / "panel" / "m01"
     assert (member / "outcome.json").exists() and (member / "config.yaml").exists()

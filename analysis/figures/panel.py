@@ -1,5 +1,6 @@
-"""The panel's figures (:mod:`analysis.panel`): each claim's verdict per member, and the rank
-correlation of each claim's margin with each drawn parameter."""
+"""The panel's figures (:mod:`analysis.panel`): each claim's verdict per member, the rank
+correlation of each claim's margin with each drawn parameter, and each claim's share of members
+holding against the number of members (:mod:`analysis.power`)."""
 
 from __future__ import annotations
 
@@ -81,6 +82,51 @@ def draw_correlation(correlation: pd.DataFrame):
     ax.set_facecolor("#dddddd")
     fig.tight_layout()
     return fig
+
+
+def draw_share_by_members(shares: pd.DataFrame, power: pd.DataFrame):
+    """One small panel a claim: the share of members holding (line) and its 95 % Wilson
+    interval (band) over the first k members, against k; the title gives the members the claim
+    needs (``power``: the power table)."""
+    import matplotlib.pyplot as plt
+
+    style.use()
+    ids = list(power["id"])
+    cols = 5
+    rows = -(-len(ids) // cols)
+    fig, axes = plt.subplots(rows, cols, figsize=(7.2, 1.35 * rows + 0.6), sharex=True, sharey=True)
+    needed = dict(zip(power["id"], power["members_needed"], strict=True))
+    decided = dict(zip(power["id"], power["decided"], strict=True))
+    verdict = dict(zip(power["id"], power["pilot_verdict"], strict=True))
+    for ax, claim_id in zip(axes.flat, ids, strict=False):
+        s = shares[shares["id"] == claim_id]
+        ax.fill_between(s["members"], s["ci_low"], s["ci_high"], color="#9ab8d8", linewidth=0)
+        ax.plot(s["members"], s["share"], color="#1f4e79", linewidth=1.2)
+        note = verdict[claim_id] if decided[claim_id] else f"needs {needed[claim_id]}"
+        ax.set_title(f"{claim_id}: {note}", fontsize=7)
+        ax.set_ylim(-0.02, 1.02)
+        ax.tick_params(labelsize=6)
+    for ax in list(axes.flat)[len(ids) :]:
+        ax.set_visible(False)
+    fig.supxlabel("members in the panel (the first k: 0 … k − 1)", fontsize=7)
+    fig.supylabel("share of members holding (95 % Wilson interval)", fontsize=7)
+    fig.suptitle(
+        "Each claim's share of members for which it holds, as the panel grows; the title: the "
+        "panel verdict where the paired test decides it, else the members it needs (80 % power)",
+        fontsize=7,
+    )
+    fig.tight_layout()
+    return fig
+
+
+def share_from_tables(verdicts_csv: str, power_csv: str, png: str, pdf: str | None) -> None:
+    """Draw the share-against-members figure from the panel's verdicts and power tables."""
+    from analysis.power import share_by_members
+
+    verdicts = pd.read_csv(verdicts_csv, keep_default_na=False)
+    power = pd.read_csv(power_csv, keep_default_na=False, dtype={"members_needed": str})
+    power["decided"] = power["decided"].astype(str) == "True"
+    style.save(draw_share_by_members(share_by_members(verdicts), power), png, pdf)
 
 
 def verdicts_from_tables(verdicts_csv: str, claims_csv: str, png: str, pdf: str | None) -> None:

@@ -104,3 +104,19 @@ rule panel_correlation_figure:
         R("figures/panel_correlation.log"),
     script:
         "../scripts/panel_correlation_figure.py"
+
+
+rule panel_share_figure:
+    """Each claim's share of members holding against the number of members, and the members it
+    needs (analysis.power, analysis.figures.panel)."""
+    input:
+        verdicts=R("tables/panel_verdicts.csv"),
+        power=R("tables/panel_power.csv"),
+        code=code("analysis"),
+    output:
+        png=report(R("figures/panel_share.png"), caption="../report/panel.rst", category="Panel"),
+        pdf=R("figures/panel_share.pdf"),
+    log:
+        R("figures/panel_share.log"),
+    script:
+        "../scripts/panel_share_figure.py"
