@@ -140,7 +140,10 @@ def test_the_anchor_rule_matches_githubs_on_known_headings():
 
 
 def test_nothing_names_a_folder_outside_the_repository():
-    """A clone stands alone: no page refers to the project's surroundings."""
+    """A clone stands alone: no page names a path above the repository's root, linked or not
+    (the link check above covers links; this covers paths in the text)."""
     for page in PAGES:
         text = page.read_text(encoding="utf-8")
-        assert "../shared" not in text and "READING-NOTES" not in text, page.name
+        above = "../" * (len(page.relative_to(ROOT).parts))  # one level more than the root
+        assert above not in text, f"{page.name} names a path outside the repository"
+        assert "READING-NOTES" not in text, page.name
