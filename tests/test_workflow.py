@@ -273,6 +273,9 @@ def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     _, run, _ = smoke_work
     work = run.parent
     assert "Nothing to be done" in _dry_run_jobs(smoke_work)
+    _edit(work / "analysis" / "power.py")  # the panel's own analysis: no member reruns
+    jobs = _dry_run_jobs(smoke_work)
+    assert "rule panel_table:" in jobs and "rule peaks:" not in jobs
     _edit(work / "analysis" / "peaks.py")
     jobs = _dry_run_jobs(smoke_work)
     assert "rule peaks:" in jobs and "rule claims:" in jobs

@@ -74,12 +74,25 @@ def _code(package):
 #: configuration's values reach its jobs through their parameters, so editing those modules
 #: reruns only what they change; sims/guidelines.py defines the sweeps, an input of their
 #: batches only.)
-NOT_SIMULATED = ("sims/panel.py", "sims/realism.py", "sims/studies.py", "sims/guidelines.py")
+NOT_SIMULATED = (
+    "sims/panel.py",
+    "sims/realism.py",
+    "sims/studies.py",
+    "sims/guidelines.py",
+    "sims/layout.py",  # the Foxglove layout: no rule runs it
+)
 SIMS_CODE = [p for p in _code(sims) if not p.endswith(NOT_SIMULATED)]
 ANALYSIS_CODE = _code(analysis)
 #: What a configuration's claims run: the package code but the studies' own analysis and the
 #: figures (editing them must not rerun every member).
-STUDY_ANALYSIS = ("analysis/panel.py", "analysis/guidelines.py", "analysis/sweep.py", "analysis/realism.py")
+STUDY_ANALYSIS = (
+    "analysis/panel.py",
+    "analysis/power.py",
+    "analysis/guidelines.py",
+    "analysis/sweep.py",
+    "analysis/realism.py",
+    "analysis/docs_tables.py",  # the docs' tables: no rule runs it
+)
 CLAIMS_CODE = [
     p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(STUDY_ANALYSIS)
 ]
