@@ -116,6 +116,7 @@ rule all:
         figure("panel_verdicts"),
         figure("panel_correlation"),
         figure("panel_share"),
+        R("tables/panel_dependence_validation.csv"),
 
 
 rule paper:
@@ -131,6 +132,7 @@ rule panel:
         figure("panel_verdicts"),
         figure("panel_correlation"),
         figure("panel_share"),
+        R("tables/panel_dependence_validation.csv"),
 
 
 rule realism:

@@ -16,6 +16,7 @@ __all__ = [
     "KINDS",
     "PARAMETER_SECTIONS",
     "config_parameters",
+    "dependence_validation_markdown",
     "fmt_p",
     "identified_markdown",
     "parameters_markdown",
@@ -130,16 +131,45 @@ def identified_markdown(identified: pd.DataFrame) -> str:
 
 def power_markdown(power: pd.DataFrame) -> str:
     """The panel's power table (``power``: ``results/tables/panel_power.csv``): per claim the
-    inequality that sets the number, the way the pilot points, its d_z, the members a paired test
-    needs for 80 % power at the claim's threshold, and how firm the verdict is."""
+    inequality that sets the number, the pilot's d_z and the members it needs for 80 % power at
+    the claim's threshold, then the whole panel's members, d_z and verdict, and how firm it is."""
     lines = [
-        "| id | deciding inequality | the pilot points to | pilot d_z | members needed "
-        "| how firm |",
-        "|---|---|---|---|---|---|",
+        "| id | deciding inequality | pilot d_z | members needed | panel: members "
+        "| panel d_z | panel verdict | how firm |",
+        "|---|---|---|---|---|---|---|---|",
     ]
+
+    def d(v: float) -> str:
+        return "∞ (no spread)" if abs(v) > 1e6 else _minus(f"{v:+.2f}")
+
     for r in power.itertuples(index=False):
-        d_z = "∞ (no spread)" if abs(r.d_z) > 1e6 else _minus(f"{r.d_z:+.2f}")
-        cells = [r.id, r.inequality, r.pilot_direction, d_z, str(r.members_needed), r.robustness]
+        cells = [
+            r.id,
+            r.inequality,
+            d(r.pilot_d_z),
+            str(r.members_needed),
+            str(r.members),
+            d(r.d_z),
+            r.panel_verdict,
+            r.robustness,
+        ]
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines) + "\n"
+
+
+def dependence_validation_markdown(table: pd.DataFrame) -> str:
+    """The dependence method's validation (``table``:
+    ``results/tables/panel_dependence_validation.csv``): per members, scenario, R² and method the
+    share of synthetic panels in which the planted effect was reported, and the false reports."""
+    lines = [
+        "| members | scenario | R² | method | recovered | any false report | mean FDP |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in table.itertuples(index=False):
+        r2 = "—" if r.scenario == "noise" else f"{r.r2:.1f}"
+        rec = "—" if r.scenario == "noise" else f"{100 * r.recovered:.0f} %"
+        cells = [str(r.members), r.scenario, r2, r.method, rec]
+        cells += [f"{100 * r.any_false:.0f} %", f"{100 * r.fdp:.1f} %"]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

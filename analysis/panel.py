@@ -14,15 +14,11 @@ measured (:func:`analysis.claims.measure`). Over the members that completed ever
   across the windows of one session. Where every member has the same difference (a synthetic
   test, or a share that is 0 for everyone) there is no spread to test: p is 0 if that difference
   is not zero, else 1;
-- **which unknown decides it**: the Spearman rank correlation (:func:`scipy.stats.spearmanr`) of
-  the member's *margin* with each drawn parameter; the margin is the smallest of the claim's
-  ``(high − low) / mean(|high|, |low|)`` (positive: the claim's way). A claim is *decided by* the
-  parameters that can act on its setup whose correlation passes p < 0.05 after Bonferroni's
-  correction over those parameters (:func:`decided_by`). The pairs that cannot act (a Setup B
-  parameter and a Setup A claim) are a built-in negative control: their share below an
-  uncorrected p < 0.05 is the false-positive rate of the uncorrected map (:func:`negative_control`).
-  A rank correlation sees monotone dependence only: a claim that depends on a parameter's
-  magnitude either side of zero (the gravity model's mass error) shows no correlation with it.
+- **the rank correlations**: Spearman's ρ (:func:`scipy.stats.spearmanr`) of the member's
+  *margin* with each drawn parameter (:func:`correlations`, the map of the panel's correlation
+  figure); the margin is the smallest of the claim's ``(high − low) / mean(|high|, |low|)``
+  (positive: the claim's way). Which unknowns *decide* a claim — monotone, U-shaped or by
+  interaction, the false discovery rate controlled — is :mod:`analysis.dependence`'s.
 
 A member that lost the device (a session left the physical regime, :mod:`sims.regime`) is counted
 and named, and left out of the shares and the tests.
@@ -45,11 +41,9 @@ __all__ = [
     "claim_setup",
     "claims_with_panel",
     "correlations",
-    "decided_by",
     "margins",
     "members_markdown",
     "members_table",
-    "negative_control",
     "paired_p",
     "panel_claims",
     "panel_markdown",
@@ -228,36 +222,15 @@ def correlations(
     return pd.DataFrame(rows, columns=["id", "parameter", "rho", "p", "can_act"])
 
 
-def negative_control(correlation: pd.DataFrame) -> tuple[int, int]:
-    """The (claim, parameter) pairs that cannot act (``can_act`` False) with a correlation, and
-    how many of them pass an uncorrected p < :data:`P_CORRELATION`: by chance alone."""
-    cannot = correlation[~correlation["can_act"].astype(bool) & correlation["p"].notna()]
-    return len(cannot), int((cannot["p"] < P_CORRELATION).sum())
-
-
-def decided_by(correlation: pd.DataFrame) -> pd.Series:
-    """Per claim: the parameters that can act on it whose correlation passes p <
-    :data:`P_CORRELATION` after Bonferroni's correction over them (strongest first, as
-    ``name ρ +0.71``), or "none"."""
-    out = {}
-    for claim_id, rows in correlation.groupby("id", sort=False):
-        rows = rows[rows["can_act"].astype(bool)]
-        limit = P_CORRELATION / max(1, int(rows["p"].notna().sum()))
-        sig = rows[rows["p"] < limit].sort_values("rho", key=np.abs, ascending=False)
-        out[claim_id] = (
-            ", ".join(f"{r.parameter} ρ {r.rho:+.2f}" for r in sig.itertuples()) or "none"
-        )
-    return pd.Series(out, dtype=object)
-
-
 def claims_with_panel(
-    paper: pd.DataFrame, panel: pd.DataFrame, correlation: pd.DataFrame
+    paper: pd.DataFrame, panel: pd.DataFrame, deciding: Mapping[str, str]
 ) -> pd.DataFrame:
     """The paper-style claims table (member 0) with the panel's columns after it: panel_share
     ("k/n"), panel_ci (95 % Wilson, %), panel_verdict, panel_p (paired t of the deciding
-    inequality), panel_wilcoxon_p, panel_basis, decided_by (:func:`decided_by`)."""
+    inequality), panel_wilcoxon_p, panel_basis, decided_by (``deciding``: per claim the drawn
+    unknowns that decide it, :func:`analysis.dependence.deciding`)."""
     p = panel.set_index("id")
-    by = decided_by(correlation) if len(correlation) else pd.Series(dtype=object)
+    by = deciding
     out = paper.copy()
     rows = [p.loc[i] for i in out["id"]]
     out["panel_share"] = [f"{int(r.n_holds)}/{int(r.n_members)}" for r in rows]
@@ -289,8 +262,10 @@ PANEL_RULE_TEXT = (
     "paired t-test on the member values (the member is the unit of replication), under the "
     "claim's own rule (p < 0.05, or 0.001 where the paper marks ***); *panel p*: the paired t "
     "p-value of the deciding inequality (Wilcoxon signed-rank beside it); *decided by*: drawn "
-    "parameters of the claim's setup whose Spearman correlation with the member's margin has "
-    "p < 0.05 after Bonferroni's correction over them."
+    "parameters of the claim's setup (or pairs of them) on which the member's margin depends — "
+    "monotone, U-shaped or by interaction — at a false discovery rate of 5 % over every claim × "
+    "parameter and claim × pair (rank regressions, Benjamini–Hochberg: analysis.dependence; "
+    "docs/panel.md)."
 )
 
 

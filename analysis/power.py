@@ -28,7 +28,7 @@ __all__ = [
     "effect_size",
     "members_needed",
     "paired_power",
-    "pilot_power",
+    "panel_power",
     "power_table",
     "robustness",
     "share_by_members",
@@ -130,8 +130,7 @@ def power_table(
     """
     rows = []
     for claim_id, q in quantities.groupby("id", sort=False):
-        t = thresholds[claim_id]
-        alpha = {"hold": t.get("p_hold", 0.05), "against": t.get("p_against", 0.05)}
+        alpha = _alpha(thresholds[claim_id])
         ineq = _inequalities(q, alpha, cap)
         against = [i for i in ineq if i["d_z"] < 0]
         if against:  # one significantly against suffices: the easiest of them
@@ -160,61 +159,104 @@ def power_table(
     return pd.DataFrame(rows)
 
 
-def robustness(row: Mapping, n_holds: int, deciding: str, cap: int) -> str:
-    """How firm a claim's panel verdict is: ``decided`` (the panel verdict holds or does not
-    hold), ``split`` (members' own verdicts differ) with the drawn unknown that decides it named
-    (or none found), or ``undecided``, with the members that would decide it or, above the cap,
-    the smallest effect the cap would detect (``row``: a :func:`power_table` row)."""
-    verdict, n = row["pilot_verdict"], int(row["pilot_members"])
+def robustness(row: Mapping, deciding: str) -> str:
+    """How firm a claim's panel verdict is at the panel's final size: ``decided`` (the panel
+    verdict holds or does not hold), ``split`` (members' own verdicts differ) with the drawn
+    unknowns that decide it named (or none found), or ``undecided``; for the last two, the
+    members the pilot's effect needs and what the panel's members rule out (``row``: a
+    :func:`panel_power` row; ``deciding``: :func:`analysis.dependence.deciding`'s text)."""
+    verdict, n, k = row["panel_verdict"], int(row["members"]), int(row["holds"])
     if row["decided"]:
         return f"decided: {verdict}"
-    over = row["members_needed"].startswith(">")
-    more = (
-        f"more than {cap} members would be needed: {cap} would show at most that there is no "
-        f"effect of d_z ≥ {row['d_z_detectable_at_cap']:.2f}"
-        if over
-        else f"about {row['members_needed']} members would decide it"
-    )
-    if 0 < n_holds < n:
+    needed = str(row["members_needed"])
+    found = f"{n} members find an effect of |d_z| ≥ {row['d_z_detectable']:.2f} (80 % power)"
+    if needed.startswith(">"):
+        more = f"the pilot's effect needs more than {needed.lstrip('> ')} members; {found}"
+    elif int(needed) <= n:
+        more = f"the pilot's effect needs {needed} members; {found}, and found none"
+    else:
+        more = f"about {needed} members would decide it"
+    if 0 < k < n:
         who = deciding if deciding not in ("", "none") else "no deciding unknown found"
-        return f"split ({n_holds}/{n} hold; {who}); {more}"
-    return f"{'undecided at the cap' if over else 'undecided'} ({n_holds}/{n} hold); {more}"
+        return f"split ({k}/{n} hold; {who}); {more}"
+    return f"undecided ({k}/{n} hold); {more}"
 
 
-def pilot_power(
+def _counted(verdicts: pd.DataFrame, quantities: pd.DataFrame) -> pd.DataFrame:
+    """The quantities of the members that count for each claim (not lost)."""
+    counted = []
+    for claim_id, v in verdicts.groupby("id", sort=False):
+        complete = set(v.loc[v["verdict"] != LOST, "member"])
+        counted.append(
+            quantities[(quantities["id"] == claim_id) & quantities["member"].isin(complete)]
+        )
+    return pd.concat(counted, ignore_index=True)
+
+
+def panel_power(
     verdicts: pd.DataFrame,
     quantities: pd.DataFrame,
     claims: pd.DataFrame,
     cap: int,
+    pilot_members: int,
     deciding: Mapping[str, str] | None = None,
 ) -> pd.DataFrame:
-    """:func:`power_table` of a pilot panel, with each claim's :func:`robustness`: ``verdicts``
-    and ``quantities`` of its members (:func:`analysis.panel.read_outcomes`; a member that lost a
-    claim's device is left out of that claim, as the panel's test leaves it out), ``claims``
-    (:func:`analysis.panel.panel_claims`) and ``deciding``, the unknowns that decide each claim
-    (:func:`analysis.panel.decided_by`), in the claims' order."""
-    counted = []
-    for claim_id, v in verdicts.groupby("id", sort=False):
-        complete = set(v.loc[v["verdict"] != LOST, "member"])
-        q = quantities[(quantities["id"] == claim_id) & quantities["member"].isin(complete)]
-        counted.append(q)
+    """The power table: :func:`power_table` of the pilot (members 0 … ``pilot_members`` − 1),
+    then, for the same inequality, the whole panel's effect and each claim's verdict and
+    :func:`robustness` at its final size.
+
+    ``verdicts`` and ``quantities`` of every member (:func:`analysis.panel.read_outcomes`; a member
+    that lost a claim's device is left out of that claim, as the panel's test leaves it out),
+    ``claims`` (:func:`analysis.panel.panel_claims` of every member), ``deciding`` (per claim
+    the unknowns that decide it). Columns: id, inequality, pilot_direction, pilot_members,
+    pilot_mean_difference, pilot_d_z, members_needed, pilot_verdict, members, holds,
+    mean_difference, d_z, panel_verdict, p_paired_t, decided, d_z_detectable (the smallest d_z
+    the final members detect with 80 % power), robustness; in the claims' order.
+    """
+    from analysis.panel import panel_claims
+
+    pv = verdicts[verdicts["member"] < pilot_members]
+    pq = quantities[quantities["member"] < pilot_members]
+    pilot = panel_claims(pv, pq, None)
     thresholds = {s.id: s.thresholds for s in CLAIMS}
     table = power_table(
-        pd.concat(counted, ignore_index=True),
+        _counted(pv, pq),
         thresholds,
-        dict(zip(claims["id"], claims["panel_verdict"], strict=True)),
-        dict(zip(claims["id"], claims["n_members"], strict=True)),
+        dict(zip(pilot["id"], pilot["panel_verdict"], strict=True)),
+        dict(zip(pilot["id"], pilot["n_members"], strict=True)),
         cap,
-    )
+    ).rename(columns={"mean_difference": "pilot_mean_difference", "d_z": "pilot_d_z"})
+    table = table.drop(columns=["d_z_detectable_at_cap", "decided"])
+    final = _counted(verdicts, quantities)
+    by_claim = {i: c for i, c in claims.set_index("id").iterrows()}
+    rows = []
+    for r in table.to_dict("records"):
+        c = by_claim[r["id"]]
+        t = thresholds[r["id"]]
+        ineq = {
+            i["inequality"]: i for i in _inequalities(final[final["id"] == r["id"]], _alpha(t), cap)
+        }
+        level = _alpha(t)["hold" if r["pilot_direction"] == "holds" else "against"]
+        n = int(c["n_members"])
+        r |= {
+            "members": n,
+            "holds": int(c["n_holds"]),
+            "mean_difference": ineq[r["inequality"]]["mean_difference"],
+            "d_z": ineq[r["inequality"]]["d_z"],
+            "panel_verdict": c["panel_verdict"],
+            "p_paired_t": c["p_paired_t"],
+            "decided": c["panel_verdict"] in ("holds", "does not hold"),
+            "d_z_detectable": detectable_effect(n, level) if n >= 2 else math.nan,
+        }
+        r["robustness"] = robustness(r, (deciding or {}).get(r["id"], "none"))
+        rows.append(r)
+    out = pd.DataFrame(rows)
     order = {i: k for k, i in enumerate(claims["id"])}
-    table = table.sort_values("id", key=lambda c: c.map(order)).reset_index(drop=True)
-    holds = dict(zip(claims["id"], claims["n_holds"], strict=True))
-    deciding = deciding or {}
-    table["robustness"] = [
-        robustness(r, int(holds[r["id"]]), deciding.get(r["id"], "none"), cap)
-        for _, r in table.iterrows()
-    ]
-    return table
+    return out.sort_values("id", key=lambda col: col.map(order)).reset_index(drop=True)
+
+
+def _alpha(t: Mapping[str, float]) -> dict[str, float]:
+    return {"hold": t.get("p_hold", 0.05), "against": t.get("p_against", 0.05)}
 
 
 def share_by_members(verdicts: pd.DataFrame) -> pd.DataFrame:

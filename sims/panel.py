@@ -7,16 +7,17 @@ sets in the config, and its value in the reference configuration. Its range is c
 (``panel.parameters``: ``low``, ``high``, ``scale``), each with its source beside it in
 ``workflow/config/default.yaml``.
 
-Members are drawn by :func:`draw_members` with a Latin hypercube whose centred discrepancy is
-optimised (:class:`scipy.stats.qmc.LatinHypercube`, ``optimization="random-cd"``), reproducibly
-from ``panel.seed``. Chosen over Sobol (balanced only for powers of two) and Halton: for 11 or 63
-points in 23 dimensions scrambled Halton is no more even than the best of 20 random designs
-(centred L2 discrepancy 13.5 against 10.1 for 11 points, 2.32 against 2.14 for 63), the optimised
-Latin hypercube is (10.3 and 1.66), and it puts every member's value of each parameter in a
-different 1/(M − 1) stratum of its range, which the rank correlations of the panel need.
-**Member 0 is the reference configuration** (every parameter at its configured value), so the
-paper-style table is member 0's. Member k runs every case with session seed k (a paired design:
-its cases share one experimenter's draws).
+Members are drawn by :func:`draw_members` with Latin hypercubes (the pilot's, then the rest's)
+whose centred discrepancy is optimised (:class:`scipy.stats.qmc.LatinHypercube`,
+``optimization="random-cd"``), reproducibly from ``panel.seed``. Chosen over Sobol (balanced only
+for powers of two) and Halton: for 11 or 63 points in 23 dimensions scrambled Halton is no more
+even than the best of 20 random designs (centred L2 discrepancy 13.5 against 10.1 for 11 points,
+2.32 against 2.14 for 63), the optimised Latin hypercube is (10.3 and 1.66), and it puts every
+member's value of each parameter in a different stratum of its range within each part (1/(P − 1)
+of it in the pilot's, 1/(M − P) in the rest's): the union is no Latin hypercube, but each member
+is a uniform draw and each part an even one. **Member 0 is the reference configuration** (every
+parameter at its configured value), so the paper-style table is member 0's. Member k runs every
+case with session seed k (a paired design: its cases share one experimenter's draws).
 
 Parameters that set a ratio or a factor (the ``*_stiction_ratio`` and ``*_factor`` ones) act on
 the member's drawn levels: the breakaway levels are the setup's stiction ratio × the member's
@@ -265,16 +266,23 @@ def _design(n: int, d: int, seed: int) -> np.ndarray:
 def draw_members(config: Mapping) -> list[dict[str, float]]:
     """Every member's parameter values, member 0 first (the reference configuration).
 
-    Members 1 … M − 1 are the points of the module's design seeded with ``panel.seed``, mapped
-    onto each parameter's range (``linear``, ``log``; whole numbers for integer parameters).
+    Members 1 … P − 1 (P = ``panel.pilot_members``, or M if fewer) are the points of the module's
+    design seeded with ``panel.seed``; members P … M − 1 those of a second design seeded with
+    ``panel.seed + 1``: growing the panel past its pilot keeps the pilot's members (and their
+    committed outcomes), and each part is a Latin hypercube of its own. Points are mapped onto
+    each parameter's range (``linear``, ``log``; whole numbers for integer parameters).
     Pure: the same config gives the same members.
     """
     panel = config["panel"]
     ranges = _ranges(panel)
     members = [{name: PARAMETERS[name].reference(config) for name in ranges}]
-    n = panel["members"] - 1
-    if n > 0 and ranges:
-        for row in _design(n, len(ranges), panel["seed"]):
+    total = panel["members"]
+    pilot = min(panel.get("pilot_members", total), total)
+    parts = [(pilot - 1, panel["seed"]), (total - pilot, panel["seed"] + 1)]
+    for n, seed in parts:
+        if n <= 0 or not ranges:
+            continue
+        for row in _design(n, len(ranges), seed):
             members.append(
                 {
                     name: _value(r, float(u), PARAMETERS[name].integer)
@@ -307,8 +315,15 @@ def member_config(config: Mapping, member: int, values: Mapping[str, float]) -> 
     """The complete config of one member: a deep copy of ``config`` with ``values`` applied, its
     session seed, and its own results folder ``<results_dir>/panel/m<member>``. Member 0 is the
     configuration itself (its ``values`` are the reference's, not re-applied: S = 1.5 × F
-    recomputed would differ from the configured S in the last bit)."""
+    recomputed would differ from the configured S in the last bit). Its ``panel`` section is a
+    panel of itself alone (``members`` and ``pilot_members`` 1, no ``max_members``): a member's
+    config does not change as the panel grows, so growing it reruns none of its members' jobs."""
     out = copy.deepcopy(dict(config))
+    out["panel"] = {
+        k: v
+        for k, v in out["panel"].items()
+        if k not in ("members", "pilot_members", "max_members")
+    } | {"members": 1, "pilot_members": 1}
     for name in PARAMETERS:
         if name in values and member != 0:
             PARAMETERS[name].apply(out, values[name])

@@ -242,7 +242,7 @@ WORKFLOW_CASES = [
         ["panel={parameters: {a_belt_stiffness_n_per_m: {low: 1e6, high: 1e9, scale: log}}}"],
         "setup_a.plant.belt_stiffness_n_per_m",
     ),
-    ("guidelines-members", ["guidelines={members: 20}"], "guidelines.members"),
+    ("guidelines-members", ["guidelines={members: 60}"], "guidelines.members"),
     (
         "guidelines-frequency",
         ["guidelines={grids: {dither_frequency_hz: [15, 500]}}"],

@@ -14,6 +14,7 @@ from analysis.docs_tables import (
     KINDS,
     PARAMETER_SECTIONS,
     config_parameters,
+    dependence_validation_markdown,
     identified_markdown,
     parameters_markdown,
     power_markdown,
@@ -76,6 +77,12 @@ BLOCKS = {
         "docs/panel.md",
         lambda: power_markdown(
             pd.read_csv(TABLES / "panel_power.csv", dtype={"members_needed": str})
+        ),
+    ),
+    "dependence-validation": (
+        "docs/panel.md",
+        lambda: dependence_validation_markdown(
+            pd.read_csv(TABLES / "panel_dependence_validation.csv")
         ),
     ),
     "guidelines": (

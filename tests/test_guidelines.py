@@ -79,7 +79,7 @@ def test_batches_maps_on_member_zero_curves_and_saw_on_their_members(config):
     "change, message",
     [
         ((("members",), 0), r"guidelines.members = 0 is not allowed: it must be between 1 and"),
-        ((("saw_members",), 13), r"guidelines.saw_members = 13 is not allowed"),
+        ((("saw_members",), 49), r"guidelines.saw_members = 49 is not allowed"),
         ((("grids", "stiffness_ratio"), [0.0, 1.0]), r"grids.stiffness_ratio holds 0.0.*> 0"),
         ((("grids", "dither_frequency_hz"), [15.0, 300.0]), r"holds 300.0.*in \(0, 250\] Hz"),
         ((("panel_grids", "alpha_per_s"), [30.0]), r"panel_grids.alpha_per_s holds \[30.0\]"),

@@ -17,10 +17,8 @@ from analysis.panel import (
     LOST,
     claim_setup,
     correlations,
-    decided_by,
     margins,
     members_table,
-    negative_control,
     paired_p,
     panel_claims,
     read_outcomes,
@@ -346,19 +344,33 @@ def test_the_members_table_records_status_and_what_was_lost(config):
     assert list(table["seed"]) == list(range(len(table)))
 
 
-def test_decided_by_corrects_for_the_parameters_and_skips_those_that_cannot_act():
-    rows = [
-        {"id": "S5.1-a", "parameter": "hand", "rho": 0.9, "p": 0.001, "can_act": True},
-        {"id": "S5.1-a", "parameter": "a_belt", "rho": -0.7, "p": 0.02, "can_act": True},
-        {"id": "S5.1-a", "parameter": "b_drive", "rho": 0.95, "p": 1e-4, "can_act": False},
-        {"id": "S5.1-a", "parameter": "sensor", "rho": 0.1, "p": 0.8, "can_act": True},
-    ]
-    corr = pd.DataFrame(rows)
-    # three parameters can act: Bonferroni's limit is 0.05 / 3
-    assert decided_by(corr)["S5.1-a"] == "hand ρ +0.90"
-    assert negative_control(corr) == (1, 1)
+def test_claims_know_their_setup():
     assert claim_setup("S5.1-a") == "A" and claim_setup("S6.2-bB") == "B"
     assert claim_setup("S4.1") == ""
+
+
+def test_the_pilot_is_kept_as_the_panel_grows(config):
+    grown = copy.deepcopy(config)
+    grown["panel"].update(members=30, pilot_members=12)
+    pilot = copy.deepcopy(config)
+    pilot["panel"].update(members=12, pilot_members=12)
+    assert P.draw_members(grown)[:12] == P.draw_members(pilot)
+    # a member's own config does not say how big the panel is: growing it reruns none of its jobs
+    k = 5
+    assert P.member_config(grown, k, P.draw_members(grown)[k]) == P.member_config(
+        pilot, k, P.draw_members(pilot)[k]
+    )
+
+
+def test_a_panel_smaller_than_its_pilot_is_the_pilot_s_first_members(config):
+    small = copy.deepcopy(config)
+    small["panel"].update(members=4, pilot_members=12)
+    pilot = copy.deepcopy(config)
+    pilot["panel"].update(members=12, pilot_members=12)
+    drawn = P.draw_members(small)
+    assert len(drawn) == 4
+    # the first three points of an optimised design of 3, not of 11: a design of its own
+    assert drawn[0] == P.draw_members(pilot)[0] and drawn[1] != P.draw_members(pilot)[1]
 
 
 def test_parameters_know_their_device():

@@ -5,14 +5,18 @@ import math
 
 import numpy as np
 import pandas as pd
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from analysis.claims import CLAIMS
+from analysis.panel import panel_claims
 from analysis.power import (
     detectable_effect,
     effect_size,
     members_needed,
     paired_power,
+    panel_power,
     power_table,
     robustness,
     share_by_members,
@@ -93,19 +97,45 @@ def test_a_claim_needs_its_hardest_inequality_to_hold_and_its_easiest_against():
 
 
 def test_robustness_names_decided_split_and_undecided_claims():
-    row = {"pilot_verdict": "holds", "pilot_members": 12, "decided": True}
-    row |= {"members_needed": "6", "d_z_detectable_at_cap": 0.41}
-    assert robustness(row, 12, "none", 48) == "decided: holds"
-    row |= {"pilot_verdict": "inconclusive", "decided": False, "members_needed": "38"}
-    assert robustness(row, 5, "actuation_delay_ticks ρ -0.82", 48) == (
-        "split (5/12 hold; actuation_delay_ticks ρ -0.82); about 38 members would decide it"
+    row = {"panel_verdict": "holds", "members": 48, "holds": 48, "decided": True}
+    row |= {"members_needed": "6", "d_z_detectable": 0.41}
+    assert robustness(row, "none") == "decided: holds"
+    row |= {"panel_verdict": "inconclusive", "decided": False, "members_needed": "60", "holds": 5}
+    assert robustness(row, "actuation_delay_ticks (falling, R² 0.61, q 0.001)") == (
+        "split (5/48 hold; actuation_delay_ticks (falling, R² 0.61, q 0.001)); about 60 members "
+        "would decide it"
     )
-    assert robustness(row, 5, "none", 48).startswith("split (5/12 hold; no deciding unknown found)")
-    row |= {"members_needed": "> 48"}
-    assert robustness(row, 0, "none", 48) == (
-        "undecided at the cap (0/12 hold); more than 48 members would be needed: 48 would show "
-        "at most that there is no effect of d_z ≥ 0.41"
+    assert robustness(row, "none").startswith("split (5/48 hold; no deciding unknown found)")
+    row |= {"members_needed": "> 48", "holds": 0}
+    assert robustness(row, "none") == (
+        "undecided (0/48 hold); the pilot's effect needs more than 48 members; 48 members find "
+        "an effect of |d_z| ≥ 0.41 (80 % power)"
     )
+    row |= {"members_needed": "21"}
+    assert robustness(row, "none").endswith(
+        "the pilot's effect needs 21 members; 48 members "
+        "find an effect of |d_z| ≥ 0.41 (80 % power), and "
+        "found none"
+    )
+
+
+def test_the_pilot_sets_the_number_and_the_whole_panel_the_verdict():
+    rng = np.random.default_rng(1)
+    n = 30
+    base = rng.normal(size=n)
+    # the pilot (members 0–9) sees a clear effect; the rest of the panel none
+    diff = np.where(np.arange(n) < 10, 1.0, 0.0) + rng.normal(scale=0.5, size=n)
+    q = pd.DataFrame(_quantities("S5.1-b", "-x", base, base + diff))
+    verdicts = pd.DataFrame({"member": np.arange(n), "id": "S5.1-b", "verdict": "holds"})
+    claims = panel_claims(verdicts, q, None)
+    table = panel_power(verdicts, q, claims, cap=48, pilot_members=10).iloc[0]
+    assert table["pilot_members"] == 10 and table["members"] == n
+    pilot_d = (diff[:10]).mean() / (diff[:10]).std(ddof=1)
+    assert table["pilot_d_z"] == pytest.approx(pilot_d)
+    assert table["d_z"] == pytest.approx(diff.mean() / diff.std(ddof=1))
+    p_hold = next(c for c in CLAIMS if c.id == "S5.1-b").thresholds.get("p_hold", 0.05)
+    assert int(table["members_needed"]) == members_needed(pilot_d, p_hold)
+    assert table["panel_verdict"] == claims.loc[0, "panel_verdict"]
 
 
 def test_the_share_settles_over_the_first_members_and_a_lost_one_is_left_out():

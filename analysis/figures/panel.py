@@ -86,8 +86,9 @@ def draw_correlation(correlation: pd.DataFrame):
 
 def draw_share_by_members(shares: pd.DataFrame, power: pd.DataFrame):
     """One small panel a claim: the share of members holding (line) and its 95 % Wilson
-    interval (band) over the first k members, against k; the title gives the members the claim
-    needs (``power``: the power table)."""
+    interval (band) over the first k members, against k, with the pilot's size and the members
+    the pilot's effect needs marked; the title gives the panel's verdict (``power``: the power
+    table)."""
     import matplotlib.pyplot as plt
 
     style.use()
@@ -97,13 +98,21 @@ def draw_share_by_members(shares: pd.DataFrame, power: pd.DataFrame):
     fig, axes = plt.subplots(rows, cols, figsize=(7.2, 1.35 * rows + 0.6), sharex=True, sharey=True)
     needed = dict(zip(power["id"], power["members_needed"], strict=True))
     decided = dict(zip(power["id"], power["decided"], strict=True))
-    verdict = dict(zip(power["id"], power["pilot_verdict"], strict=True))
+    verdict = dict(zip(power["id"], power["panel_verdict"], strict=True))
+    pilot = dict(zip(power["id"], power["pilot_members"], strict=True))
     for ax, claim_id in zip(axes.flat, ids, strict=False):
         s = shares[shares["id"] == claim_id]
         ax.fill_between(s["members"], s["ci_low"], s["ci_high"], color="#9ab8d8", linewidth=0)
         ax.plot(s["members"], s["share"], color="#1f4e79", linewidth=1.2)
-        note = verdict[claim_id] if decided[claim_id] else f"needs {needed[claim_id]}"
-        ax.set_title(f"{claim_id}: {note}", fontsize=7)
+        ax.axvline(pilot[claim_id], color="#888888", linewidth=0.6, linestyle=":")
+        if str(needed[claim_id]).isdigit() and int(needed[claim_id]) <= s["members"].max():
+            ax.axvline(int(needed[claim_id]), color="#b03a2e", linewidth=0.6, linestyle="--")
+        note = (
+            verdict[claim_id]
+            if decided[claim_id]
+            else f"{verdict[claim_id]}; needs {needed[claim_id]}"
+        )
+        ax.set_title(f"{claim_id}: {note}", fontsize=6)
         ax.set_ylim(-0.02, 1.02)
         ax.tick_params(labelsize=6)
     for ax in list(axes.flat)[len(ids) :]:
@@ -111,8 +120,9 @@ def draw_share_by_members(shares: pd.DataFrame, power: pd.DataFrame):
     fig.supxlabel("members in the panel (the first k: 0 … k − 1)", fontsize=7)
     fig.supylabel("share of members holding (95 % Wilson interval)", fontsize=7)
     fig.suptitle(
-        "Each claim's share of members for which it holds, as the panel grows; the title: the "
-        "panel verdict where the paired test decides it, else the members it needs (80 % power)",
+        "Each claim's share of members for which it holds, as the panel grows (dotted: the "
+        "pilot's size; dashed: the members the pilot's effect needs for 80 % power); the title: "
+        "the whole panel's verdict, and the members needed where it is undecided",
         fontsize=7,
     )
     fig.tight_layout()

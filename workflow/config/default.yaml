@@ -145,10 +145,11 @@ hand:
   correction_leak_s: 0.1                 # [chosen] past the plan, the extra push is released within a reaction time
 
 panel:                                   # the claims over simulated experimenters and devices (sims.panel, analysis.panel; docs/panel.md)
-  members: 12                            # M = 12 members; member 0 is the configuration above (the paper-style run)
-  seed: 0                                # chosen: the panel's own seed (its optimised Latin hypercube, sims.panel); member k's sessions use seed k
+  members: 48                            # chosen: M = 48 members, member 0 the configuration above (the paper-style run): the largest number the pilot's power table asks for, up to its cap max_members (tables/panel_power.csv: 3 claims need 21–26, 8 more than 48)
+  pilot_members: 12                      # chosen: the pilot, members 0–11 (issue 16's panel, sized before any power estimate): its members and outcomes are kept as members grow; the members needed are the pilot's
+  seed: 0                                # chosen: the panel's own seed (the pilot's optimised Latin hypercube; seed + 1 the rest's, sims.panel); member k's sessions use seed k
   keep_logs: false                       # members' session logs removed once their claims are written (member 0's are the run above)
-  max_members: 48                        # chosen: the cap of the power table (tables/panel_power.csv): a claim needing more members than this to reach 80 % power at its own p threshold is reported as "> 48" (4 × today's panel, about 1.5 h on 2 cores)
+  max_members: 48                        # chosen: the cap of the power table (tables/panel_power.csv): a claim needing more members than this to reach 80 % power at its own p threshold is reported as "> 48" (4 × the pilot)
   parameters:                            # each drawn uniformly on [low, high] (scale log: uniformly in its logarithm); sources:
     hand_stiffness_n_per_m: {low: 400.0, high: 1000.0, scale: log}    # [measured] Mussa-Ivaldi 1985, Tsuji 1995: 100–1000 N/m; a firm grasp of the grip, the upper part of the range, so that with the lowest damping and the highest correction gain below the hand keeps B_h K_h / (m K_v) ≥ 2 on Setup A (m ≈ 5 kg with the hand; sims/hand.py)
     hand_damping_n_s_per_m: {low: 25.0, high: 50.0, scale: log}       # [measured] Tsuji 1995: 5–50 N s/m; the upper part, for the same reasons

@@ -11,6 +11,7 @@ figures:
   sec6_movement: 1
 panel:
   members: 2          # member 0 and one drawn member: the panel's whole path, at a smoke run's cost
+  pilot_members: 2    # the two are the pilot
 guidelines:           # the guidelines' whole path on the two members, two values an axis
   members: 2
   saw_members: 2

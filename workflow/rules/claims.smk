@@ -38,7 +38,7 @@ rule claims:
     input:
         paper=R("tables/claims_paper.csv"),
         panel=R("tables/panel_claims.csv"),
-        correlation=R("tables/panel_correlation.csv"),
+        dependence=R("tables/panel_dependence.csv"),
         code=code("analysis"),
     output:
         csv=report(R("claims.csv"), caption="../report/claims.rst", category="Claims"),

@@ -88,6 +88,7 @@ ANALYSIS_CODE = _code(analysis)
 STUDY_ANALYSIS = (
     "analysis/panel.py",
     "analysis/power.py",
+    "analysis/dependence.py",
     "analysis/guidelines.py",
     "analysis/sweep.py",
     "analysis/realism.py",

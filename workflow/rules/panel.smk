@@ -57,8 +57,9 @@ rule panel_outcome:
 
 rule panel_table:
     """The members' parameters and outcomes, their verdicts, the panel's claims, the rank
-    correlations of each claim's margin with each parameter (analysis.panel), and the members each
-    claim needs for 80 % power with this panel as the pilot (analysis.power)."""
+    correlations of each claim's margin with each parameter (analysis.panel), the unknowns each
+    claim depends on (analysis.dependence), and the members each claim needs for 80 % power with
+    the pilot's effects, beside what the whole panel decided (analysis.power)."""
     input:
         outcomes=expand(R("panel/m{member}/outcome.json"), member=PANEL_IDS),
         code=code("analysis"),
@@ -67,12 +68,14 @@ rule panel_table:
         verdicts=R("tables/panel_verdicts.csv"),
         claims=R("tables/panel_claims.csv"),
         correlation=R("tables/panel_correlation.csv"),
+        dependence=R("tables/panel_dependence.csv"),
         power=R("tables/panel_power.csv"),
     log:
         R("tables/panel_table.log"),
     params:
         members=PANEL_MEMBERS,
         max_members=config["panel"]["max_members"],
+        pilot_members=config["panel"]["pilot_members"],
     script:
         "../scripts/panel_table.py"
 
@@ -120,3 +123,22 @@ rule panel_share_figure:
         R("figures/panel_share.log"),
     script:
         "../scripts/panel_share_figure.py"
+
+
+rule panel_dependence_validation:
+    """The dependence method (analysis.dependence) on synthetic members with known answers — a
+    monotone effect, a |x − x0| effect, an interaction of two unknowns, pure noise — on the
+    panel's own design (all members, and the pilot's), beside the earlier rank correlation and
+    Chatterjee's ξ: how often each is recovered, and the false reports."""
+    input:
+        code=code("analysis"),
+    output:
+        R("tables/panel_dependence_validation.csv"),
+    log:
+        R("tables/panel_dependence_validation.log"),
+    params:
+        members=PANEL_MEMBERS,
+        pilot_members=config["panel"]["pilot_members"],
+        ranges=config["panel"]["parameters"],
+    script:
+        "../scripts/panel_dependence_validation.py"

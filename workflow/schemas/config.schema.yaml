@@ -693,10 +693,10 @@ properties:
     description: >
       The panel of simulated experimenters and devices (sims.panel, analysis.panel;
       docs/panel.md): member 0 is the configuration itself, members 1 … M − 1 draw the parameters below
-      from an optimised Latin hypercube (sims.panel); each member runs every case with session seed = its number.
+      from optimised Latin hypercubes, the pilot's and then the rest's (sims.panel); each member runs every case with session seed = its number.
     type: object
     additionalProperties: false
-    required: [members, seed, keep_logs, parameters]
+    required: [members, pilot_members, seed, keep_logs, parameters]
     properties:
       members:
         description: M, the number of members, member 0 included; 1 for the reference alone. At most 1000 (chosen, the scale of a cluster's study).
@@ -704,11 +704,22 @@ properties:
         minimum: 1
         maximum: 1000
         default: 12
+      pilot_members:
+        description: >
+          The pilot's size, member 0 included: members 1 … pilot_members − 1 are one optimised
+          Latin hypercube (seed), the members after them a second one (seed + 1), so that growing
+          the panel past its pilot keeps the pilot's members and their committed outcomes; the
+          power table's effects and members needed are the pilot's (analysis.power). A panel
+          of fewer members than this is a pilot of its own.
+        type: integer
+        minimum: 1
+        maximum: 1000
+        default: 12
       max_members:
         description: >
           The cap of the panel's power table (tables/panel_power.csv, analysis.power): the
-          members each claim's paired test needs for 80 % power at its own p threshold, with this
-          panel as the pilot, are reported up to this number and as "> max_members" above it.
+          members each claim's paired test needs for 80 % power at its own p threshold, with the
+          pilot (pilot_members) as the pilot, are reported up to this number and as "> max_members" above it.
         type: integer
         minimum: 2
         maximum: 100000

@@ -3,13 +3,14 @@
 import pandas as pd
 
 from analysis.claims import RULE_TEXT
+from analysis.dependence import deciding
 from analysis.panel import claims_with_panel, panel_markdown, verdict_rst
 from sims.files import start_job, write_csv, write_text
 
 start_job(snakemake.log[0])
 read = lambda path: pd.read_csv(path, keep_default_na=False)  # noqa: E731
-correlation = pd.read_csv(snakemake.input.correlation)
-table = claims_with_panel(read(snakemake.input.paper), read(snakemake.input.panel), correlation)
+by = deciding(pd.read_csv(snakemake.input.dependence))
+table = claims_with_panel(read(snakemake.input.paper), read(snakemake.input.panel), by)
 write_csv(table, snakemake.output.csv, index=False)
 write_text(snakemake.output.md, panel_markdown(table, RULE_TEXT))
 write_text(snakemake.output.rst, verdict_rst(table))

@@ -3,8 +3,9 @@
 import json
 from pathlib import Path
 
-from analysis.panel import correlations, decided_by, members_table, panel_claims, read_outcomes
-from analysis.power import pilot_power
+from analysis.dependence import deciding, dependence
+from analysis.panel import correlations, members_table, panel_claims, read_outcomes
+from analysis.power import panel_power
 from sims.files import start_job, write_csv
 from sims.panel import PARAMETERS, members_frame
 
@@ -20,6 +21,15 @@ write_csv(claims, out.claims, index=False)
 devices = {name: p.device for name, p in PARAMETERS.items()}
 correlation = correlations(quantities, members, devices)
 write_csv(correlation, out.correlation, index=False)
-deciding = decided_by(correlation).to_dict() if len(correlation) else {}
-power = pilot_power(verdicts, quantities, claims, snakemake.params.max_members, deciding)
+names = [n for n in PARAMETERS if n in members.columns]
+table = dependence(quantities, members, names, devices)
+write_csv(table, out.dependence, index=False, float_format="%.6g")
+power = panel_power(
+    verdicts,
+    quantities,
+    claims,
+    snakemake.params.max_members,
+    snakemake.params.pilot_members,
+    deciding(table),
+)
 write_csv(power, out.power, index=False, float_format="%.6g")

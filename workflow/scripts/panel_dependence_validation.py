@@ -1,0 +1,12 @@
+"""Snakemake script of rule panel_dependence_validation."""
+
+from analysis.dependence import validation_table
+from sims.files import start_job, write_csv
+from sims.panel import PARAMETERS
+
+start_job(snakemake.log[0])
+devices = {name: p.device for name, p in PARAMETERS.items()}
+table = validation_table(
+    snakemake.params.members, snakemake.params.ranges, snakemake.params.pilot_members, devices
+)
+write_csv(table, snakemake.output[0], index=False, float_format="%.4g")
