@@ -68,6 +68,8 @@ def _scaled_ranks(x: np.ndarray) -> np.ndarray:
 def _fit(design: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
     """Least squares of every column of ``y`` on ``design``: (coefficients, residual sums of
     squares, rank of the design)."""
+    if design.shape[0] <= design.shape[1]:  # no residual: nothing to test (rank n)
+        return np.zeros((design.shape[1], y.shape[1])), np.zeros(y.shape[1]), design.shape[0]
     q, r = np.linalg.qr(design)
     diag = np.abs(np.diag(r))
     if diag.min() <= 1e-10 * diag.max():  # a dependent column: least squares the slow way
@@ -147,6 +149,8 @@ def screen(x: np.ndarray, y: np.ndarray) -> dict[str, np.ndarray]:
 def _bh(p: np.ndarray) -> np.ndarray:
     """Benjamini–Hochberg adjusted p of the finite entries along axis 0 (NaN stays NaN)."""
     p = np.asarray(p, float)
+    if p.size == 0:
+        return p.copy()
     if np.isfinite(p).all():
         return stats.false_discovery_control(p, axis=0, method="bh")
     out = np.full(p.shape, np.nan)
@@ -453,6 +457,19 @@ def _alternatives(u: np.ndarray, y: np.ndarray, can: np.ndarray):
     ]
 
 
+VALIDATION_COLUMNS = [
+    "scenario",
+    "r2",
+    "method",
+    "members",
+    "replicates",
+    "recovered",
+    "false_per_replicate",
+    "any_false",
+    "fdp",
+]
+
+
 def _row(scenario, r2, method, n, hit, false, reports) -> dict:
     fdp = np.where(reports > 0, false / np.maximum(reports, 1), 0.0)
     return {
@@ -515,7 +532,10 @@ def validation_table(
     claim = VALIDATION["claim"]
     claim_ids = [claim] + [s.id for s in CLAIMS if s.id != claim]
     u = positions(members, ranges)
-    sizes = [len(members)] + ([pilot_members] if 4 <= pilot_members < len(members) else [])
+    # the smallest panel tested: 8 members leave the interaction test 4 residual degrees of freedom
+    sizes = [n for n in dict.fromkeys([len(members), pilot_members]) if 8 <= n <= len(members)]
+    if not sizes:
+        return pd.DataFrame(columns=VALIDATION_COLUMNS)
     parts = [
         validate(
             u[:size],

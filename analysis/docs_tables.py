@@ -159,17 +159,29 @@ def power_markdown(power: pd.DataFrame) -> str:
 
 def dependence_validation_markdown(table: pd.DataFrame) -> str:
     """The dependence method's validation (``table``:
-    ``results/tables/panel_dependence_validation.csv``): per members, scenario, R² and method the
-    share of synthetic panels in which the planted effect was reported, and the false reports."""
+    ``results/tables/panel_dependence_validation.csv``): per members, scenario and R² the share
+    of synthetic panels in which the planted effect was reported by the method, by Spearman's ρ
+    and by Chatterjee's ξ, and the method's and ρ's share of panels with a false report."""
     lines = [
-        "| members | scenario | R² | method | recovered | any false report | mean FDP |",
-        "|---|---|---|---|---|---|---|",
+        "| members | planted | R² | recovered: this | ρ (before) | ξ | any false report: this "
+        "| ρ (before) |",
+        "|---|---|---|---|---|---|---|---|",
     ]
-    for r in table.itertuples(index=False):
-        r2 = "—" if r.scenario == "noise" else f"{r.r2:.1f}"
-        rec = "—" if r.scenario == "noise" else f"{100 * r.recovered:.0f} %"
-        cells = [str(r.members), r.scenario, r2, r.method, rec]
-        cells += [f"{100 * r.any_false:.0f} %", f"{100 * r.fdp:.1f} %"]
+
+    def pct(v) -> str:
+        return "—" if v is None or v != v else f"{100 * v:.0f} %"
+
+    for (n, scenario, r2), rows in table.groupby(["members", "scenario", "r2"], sort=False):
+        by = {r.method.split(" ")[0]: r for r in rows.itertuples()}
+        this, rho, xi = by.get("rank"), by.get("Spearman's"), by.get("Chatterjee's")
+
+        def get(r, key):
+            return getattr(r, key) if r is not None else None
+
+        noise = scenario == "noise"
+        cells = [str(n), scenario.replace("|", "\\|"), "—" if noise else f"{r2:.1f}"]
+        cells += ["—" if noise else pct(get(r, "recovered")) for r in (this, rho, xi)]
+        cells += [pct(get(this, "any_false")), pct(get(rho, "any_false"))]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
 

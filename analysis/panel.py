@@ -425,7 +425,7 @@ def summary_markdown(claims: pd.DataFrame) -> str:
     decides it (``claims``: :func:`claims_with_panel`'s table)."""
     lines = [
         "| id | claim | paper-style (member 0) | members holding | 95 % CI | panel verdict "
-        "| paired t p | Wilcoxon p | decided by (Spearman, Bonferroni p < 0.05) |",
+        "| paired t p | Wilcoxon p | decided by (rank regressions, FDR 5 %) |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in claims.itertuples(index=False):
@@ -436,13 +436,25 @@ def summary_markdown(claims: pd.DataFrame) -> str:
 
 
 def members_markdown(members: pd.DataFrame) -> str:
-    """The README's members table: one row a parameter, one column a member (4 significant
-    digits), then each member's status."""
+    """The docs' members table: one row a parameter, with the reference's value (member 0) and
+    the drawn members' smallest, median and largest (4 significant digits), then a line per
+    member that lost a device (its status); every value is in ``tables/panel_members.csv``."""
     params = [c for c in members.columns if c not in ("member", "seed", "status", "lost")]
-    head = "| parameter | " + " | ".join(f"m{m}" for m in members["member"]) + " |"
-    lines = [head, "|---|" + "---|" * len(members)]
+    drawn = members[members["member"] != 0]
+    lines = [
+        f"| parameter | m0 (reference) | drawn ({len(drawn)}): min | median | max |",
+        "|---|---|---|---|---|",
+    ]
     for name in params:
-        cells = [f"{v:.4g}" for v in members[name]]
+        ref = members.loc[members["member"] == 0, name].iloc[0]
+        v = drawn[name]
+        cells = [f"{x:.4g}" for x in (ref, v.min(), v.median(), v.max())]
         lines.append(f"| {name} | " + " | ".join(cells) + " |")
-    lines.append("| status | " + " | ".join(members["status"]) + " |")
+    lost = members[members["status"] != "complete"]
+    lines.append("")
+    lines.append(
+        "Lost a device: "
+        + (", ".join(f"m{r.member} ({r.status})" for r in lost.itertuples()) or "none")
+        + f"; the other {len(members) - len(lost)} members completed every session."
+    )
     return "\n".join(lines) + "\n"
