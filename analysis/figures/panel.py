@@ -24,12 +24,15 @@ def draw_verdicts(verdicts: pd.DataFrame, claims: pd.DataFrame):
     style.use()
     ids = list(claims["id"])
     members = sorted(verdicts["member"].unique())
-    fig, ax = plt.subplots(figsize=(3.4 + 0.32 * len(members), 0.8 + 0.28 * len(ids)))
+    # a cell 0.32 in wide up to 22 members, narrower above so that the figure stays ≤ 10.5 in
+    width = min(0.32, 7.0 / max(len(members), 1))
+    size = 8 if width >= 0.3 else 5
+    fig, ax = plt.subplots(figsize=(3.4 + width * len(members), 0.8 + 0.28 * len(ids)))
     for row in verdicts.itertuples(index=False):
         x, y = members.index(row.member), ids.index(row.id)
         colour, mark = LOST_CELL if row.verdict == LOST else CELLS.get(row.verdict, ("#fff", "·"))
         ax.add_patch(Rectangle((x, y), 1, 1, facecolor=colour, edgecolor="white"))
-        ax.text(x + 0.5, y + 0.5, mark, ha="center", va="center", fontsize=8, color="white")
+        ax.text(x + 0.5, y + 0.5, mark, ha="center", va="center", fontsize=size, color="white")
     x = len(members) + 0.3
     for row in claims.itertuples(index=False):
         y = ids.index(row.id)
@@ -39,8 +42,10 @@ def draw_verdicts(verdicts: pd.DataFrame, claims: pd.DataFrame):
         ax.text(x + 1.2, y + 0.5, f"{row.n_holds}/{row.n_members}", va="center", fontsize=7)
     ax.set_xlim(0, x + 2.4)
     ax.set_ylim(len(ids), 0)
-    ticks = [i + 0.5 for i in range(len(members))] + [x + 0.5]
-    ax.set_xticks(ticks, [str(m) for m in members] + ["panel"])
+    every = 1 if width >= 0.3 else 5  # label every 5th member where the cells are narrow
+    shown = [i for i in range(len(members)) if i % every == 0]
+    ticks = [i + 0.5 for i in shown] + [x + 0.5]
+    ax.set_xticks(ticks, [str(members[i]) for i in shown] + ["panel"])
     ax.set_yticks([i + 0.5 for i in range(len(ids))], ids)
     ax.set_xlabel("member (0: the reference configuration)")
     ax.set_title(
