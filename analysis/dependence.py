@@ -289,13 +289,20 @@ def _describe(r) -> str:
     return f"{r.parameter} ({r.shape}, R² {r.r2:.2f}, q {r.p_adjusted:.1g})"
 
 
+#: The most unknowns :func:`deciding` names for a claim (the rest counted): a table cell's worth.
+MAX_NAMED = 3
+
+
 def deciding(table: pd.DataFrame) -> dict[str, str]:
     """Per claim: its reported unknowns, strongest first (``name (shape, R², q)``; a pair as
-    ``a × b``), or "none"."""
+    ``a × b``), at most :data:`MAX_NAMED` of them and how many more, or "none"."""
     out = {}
     for claim_id, rows in table.groupby("id", sort=False):
-        rep = rows[rows["reported"].astype(bool)].sort_values(["p_adjusted", "kind"])
-        out[claim_id] = "; ".join(_describe(r) for r in rep.itertuples()) or "none"
+        rep = rows[rows["reported"].astype(bool)].sort_values(["p_adjusted", "kind"], kind="stable")
+        named = [_describe(r) for r in rep.head(MAX_NAMED).itertuples()]
+        if len(rep) > MAX_NAMED:
+            named.append(f"{len(rep) - MAX_NAMED} more (tables/panel_dependence.csv)")
+        out[claim_id] = "; ".join(named) or "none"
     return out
 
 

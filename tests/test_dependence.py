@@ -140,3 +140,16 @@ def test_synthetic_members_recover_each_kind_and_pure_noise_reports_nothing():
     assert this.loc["noise", "any_false"] <= 0.2 and (this["fdp"] <= 0.2).all()
     rho = table[table["method"].str.startswith("Spearman")].set_index("scenario")
     assert rho.loc["|x − x0|", "recovered"] <= 0.2  # what the earlier method missed
+
+
+def test_deciding_names_the_strongest_few_and_counts_the_rest():
+    rows = [
+        {"id": "S5.1-a", "kind": "main", "parameter": f"p{k}", "partner": "", "r2": 0.5}
+        | {"shape": "rising", "p_adjusted": 10.0 ** -(6 - k), "reported": True}
+        for k in range(5)
+    ]
+    rows.append(rows[0] | {"id": "S5.1-b", "reported": False})
+    text = deciding(pd.DataFrame(rows))
+    assert text["S5.1-a"].startswith("p0 (rising, R² 0.50, q 1e-06); p1 ")
+    assert text["S5.1-a"].endswith("; 2 more (tables/panel_dependence.csv)")
+    assert text["S5.1-b"] == "none"
