@@ -179,8 +179,8 @@ panel:                                   # the claims over simulated experimente
     gravity_model_mass_error: {low: -0.05, high: 0.05}                 # [chosen] a CAD or catalogue mass model of a cast arm is good to about 5 %, either way
 
 guidelines:                              # the paper's future work (sims.guidelines, analysis.guidelines; docs/guidelines.md)
-  members: 12                            # the curves run on every member of the panel above (the maps on member 0 alone)
-  saw_members: 12                        # the saw comparison on every member of the panel (about 1 min of sessions a member)
+  members: 12                            # chosen: the curves run on the panel's pilot, members 0–11 (the maps on member 0 alone): 48 members would quadruple the 220 batches
+  saw_members: 12                        # chosen: the saw comparison on the pilot's 12 members (about 1 min of sessions a member)
   sec5_cycles: 10                        # chosen: a sweep's Sec. 5 sessions are cut from 30 to 10 cycles (20 windows): a third of the cost; the saw comparison keeps 30
   grids:                                 # member 0's two-parameter maps (K/K_b × R_d, α × R_d) and one-parameter sweeps
     stiffness_ratio: [0.3, 0.5, 0.7, 0.9, 1.1, 1.3, 1.5]   # K/K_b from about 0.3 to 1.5; the paper's 0.71 (A) and 0.75 (B, K over the drive's K1) lie between 0.7 and 0.9
