@@ -51,6 +51,7 @@ __all__ = [
     "screen",
     "validate",
     "validation_table",
+    "written",
 ]
 
 #: The false discovery rate controlled over the family (Benjamini–Hochberg).
@@ -281,6 +282,18 @@ def dependence(
     table["p_adjusted"] = _bh(table["p"].to_numpy())
     table["reported"] = (table["p_adjusted"] < FDR) & table["can_act"]
     return table[COLUMNS]
+
+
+def written(table: pd.DataFrame) -> pd.DataFrame:
+    """The part of :func:`dependence`'s family that ``tables/panel_dependence.csv`` keeps: every
+    main test, and the interaction tests with p < 0.05 before the correction (every report and
+    every negative-control pass is among them), with ``family``, the number of tests the
+    correction ran over, and ``family_cannot_act``, how many of them could not act."""
+    keep = (table["kind"] == "main") | (table["p"] < FDR)
+    out = table[keep].copy()
+    out["family"] = int(table["p"].notna().sum())
+    out["family_cannot_act"] = int((~table["can_act"].astype(bool) & table["p"].notna()).sum())
+    return out.reset_index(drop=True)
 
 
 def _describe(r) -> str:

@@ -19,6 +19,7 @@ from analysis.dependence import (
     positions,
     screen,
     validate,
+    written,
 )
 
 
@@ -153,3 +154,14 @@ def test_deciding_names_the_strongest_few_and_counts_the_rest():
     assert text["S5.1-a"].startswith("p0 (rising, R² 0.50, q 1e-06); p1 ")
     assert text["S5.1-a"].endswith("; 2 more (tables/panel_dependence.csv)")
     assert text["S5.1-b"] == "none"
+
+
+def test_the_written_table_keeps_every_report_and_counts_the_family():
+    rng = np.random.default_rng(7)
+    q, members, names = _panel(lambda u: u[:, 0] + rng.normal(0, 0.05, 40))
+    table = dependence(q, members, names, {"b_drive": "B"})
+    out = written(table)
+    assert out["reported"].sum() == table["reported"].sum()
+    assert set(out["family"]) == {table["p"].notna().sum()}
+    assert set(out["family_cannot_act"]) == {3}
+    assert (out["kind"] == "main").sum() == 3

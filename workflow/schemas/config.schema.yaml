@@ -703,7 +703,7 @@ properties:
         type: integer
         minimum: 1
         maximum: 1000
-        default: 12
+        default: 48
       pilot_members:
         description: >
           The pilot's size, member 0 included: members 1 … pilot_members − 1 are one optimised

@@ -3,7 +3,7 @@
 import json
 from pathlib import Path
 
-from analysis.dependence import deciding, dependence
+from analysis.dependence import deciding, dependence, written
 from analysis.panel import correlations, members_table, panel_claims, read_outcomes
 from analysis.power import panel_power
 from sims.files import start_job, write_csv
@@ -23,7 +23,7 @@ correlation = correlations(quantities, members, devices)
 write_csv(correlation, out.correlation, index=False)
 names = [n for n in PARAMETERS if n in members.columns]
 table = dependence(quantities, members, names, devices)
-write_csv(table, out.dependence, index=False, float_format="%.6g")
+write_csv(written(table), out.dependence, index=False, float_format="%.6g")
 power = panel_power(
     verdicts,
     quantities,
