@@ -112,12 +112,8 @@ def draw_share_by_members(shares: pd.DataFrame, power: pd.DataFrame):
         ax.axvline(pilot[claim_id], color="#888888", linewidth=0.6, linestyle=":")
         if str(needed[claim_id]).isdigit() and int(needed[claim_id]) <= s["members"].max():
             ax.axvline(int(needed[claim_id]), color="#b03a2e", linewidth=0.6, linestyle="--")
-        note = (
-            verdict[claim_id]
-            if decided[claim_id]
-            else f"{verdict[claim_id]}; needs {needed[claim_id]}"
-        )
-        ax.set_title(f"{claim_id}: {note}", fontsize=6)
+        note = verdict[claim_id] if decided[claim_id] else f"undecided, needs {needed[claim_id]}"
+        ax.set_title(f"{claim_id}: {note}", fontsize=5.5)
         ax.set_ylim(-0.02, 1.02)
         ax.tick_params(labelsize=6)
     for ax in list(axes.flat)[len(ids) :]:
@@ -125,9 +121,9 @@ def draw_share_by_members(shares: pd.DataFrame, power: pd.DataFrame):
     fig.supxlabel("members in the panel (the first k: 0 … k − 1)", fontsize=7)
     fig.supylabel("share of members holding (95 % Wilson interval)", fontsize=7)
     fig.suptitle(
-        "Each claim's share of members for which it holds, as the panel grows (dotted: the "
-        "pilot's size; dashed: the members the pilot's effect needs for 80 % power); the title: "
-        "the whole panel's verdict, and the members needed where it is undecided",
+        "Each claim's share of members for which it holds, as the panel grows\n(dotted: the "
+        "pilot's size; dashed: the members the pilot's effect needs for 80 % power);\nthe title: "
+        "the whole panel's verdict, or the members the pilot's effect needs where it is undecided",
         fontsize=7,
     )
     fig.tight_layout()
