@@ -153,7 +153,7 @@ def power_markdown(power: pd.DataFrame) -> str:
             r.panel_verdict,
             r.robustness,
         ]
-        lines.append("| " + " | ".join(cells) + " |")
+        lines.append("| " + " | ".join(c.replace("|", "\\|") for c in cells) + " |")
     return "\n".join(lines) + "\n"
 
 
