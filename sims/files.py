@@ -14,6 +14,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import os
+import secrets
 import signal
 import sys
 import tempfile
@@ -127,13 +128,21 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     _remove_stale(path)
-    fd, name = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    os.close(fd)
-    tmp = Path(name)
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(tmp, 0o666 & ~umask)
+    # the name is known before the file exists and the file made inside the try, so that a
+    # SIGTERM handled the moment it exists (its handler runs between bytecodes, in any thread's
+    # turn) still removes it (tempfile.mkstemp's name came back too late: seen under load)
+    while True:
+        tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+        try:
+            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)  # umask applies
+        except FileExistsError:
+            continue  # another writer's: a new name
+        except BaseException:
+            tmp.unlink(missing_ok=True)
+            raise
+        break
     try:
+        os.close(fd)
         yield tmp
         os.replace(tmp, path)
     except BaseException:

@@ -418,3 +418,41 @@ def test_every_output_goes_through_the_atomic_writer():
         if writes.search(line)
     ]
     assert offenders == []
+
+
+def test_a_sigterm_as_the_temporary_is_made_leaves_nothing(tmp_path, monkeypatch):
+    """The race behind the SIGTERM test's rare failure under load: the signal handled the moment
+    the temporary exists, before the writer held its name (tempfile.mkstemp's, before)."""
+    from sims.files import atomic_path, exit_on_sigterm
+
+    real = os.open
+
+    def open_then_sigterm(file, flags, *args, **kwargs):
+        fd = real(file, flags, *args, **kwargs)
+        if str(file).endswith(".tmp"):
+            os.kill(os.getpid(), signal.SIGTERM)
+        return fd
+
+    previous = signal.getsignal(signal.SIGTERM)
+    exit_on_sigterm()
+    monkeypatch.setattr(os, "open", open_then_sigterm)
+    try:
+        with pytest.raises(SystemExit), atomic_path(tmp_path / "x.csv") as tmp:
+            tmp.write_text("never")
+    finally:
+        monkeypatch.undo()
+        signal.signal(signal.SIGTERM, previous)
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_the_written_file_has_the_usual_permissions(tmp_path):
+    from sims.files import atomic_path
+
+    umask = os.umask(0o022)
+    try:
+        with atomic_path(tmp_path / "y.csv") as tmp:
+            tmp.write_text("x")
+    finally:
+        os.umask(umask)
+    assert (tmp_path / "y.csv").stat().st_mode & 0o777 == 0o644
+    assert [p.name for p in tmp_path.iterdir()] == ["y.csv"]
