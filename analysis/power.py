@@ -169,7 +169,7 @@ def robustness(row: Mapping, deciding: str) -> str:
     if row["decided"]:
         return f"decided: {verdict}"
     needed = str(row["members_needed"])
-    found = f"{n} members find an effect of |d_z| ≥ {row['d_z_detectable']:.2f} (80 % power)"
+    found = f"{n} members would find any |d_z| ≥ {row['d_z_detectable']:.2f} (80 % power)"
     if needed.startswith(">"):
         more = f"the pilot's effect needs more than {needed.lstrip('> ')} members; {found}"
     elif int(needed) <= n:

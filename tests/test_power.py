@@ -108,13 +108,13 @@ def test_robustness_names_decided_split_and_undecided_claims():
     assert robustness(row, "none").startswith("split (5/48 hold; no deciding unknown found)")
     row |= {"members_needed": "> 48", "holds": 0}
     assert robustness(row, "none") == (
-        "undecided (0/48 hold); the pilot's effect needs more than 48 members; 48 members find "
-        "an effect of |d_z| ≥ 0.41 (80 % power)"
+        "undecided (0/48 hold); the pilot's effect needs more than 48 members; 48 members would "
+        "find any |d_z| ≥ 0.41 (80 % power)"
     )
     row |= {"members_needed": "21"}
     assert robustness(row, "none").endswith(
         "the pilot's effect needs 21 members; 48 members "
-        "find an effect of |d_z| ≥ 0.41 (80 % power), and "
+        "would find any |d_z| ≥ 0.41 (80 % power), and "
         "found none"
     )
 
