@@ -200,9 +200,6 @@ def _rows(
     s: Mapping[str, np.ndarray],
     devices: Mapping[str, str],
 ) -> list[dict]:
-    def acts(claim_id: str, name: str) -> bool:
-        return _acts(devices, name, claim_id)
-
     n = x.shape[0]
     rows = []
     for c, claim_id in enumerate(claim_ids):
@@ -223,7 +220,7 @@ def _rows(
                         x[:, j],
                     ),
                     "p": s["main_p"][j, c],
-                    "can_act": acts(claim_id, name),
+                    "can_act": _acts(devices, name, claim_id),
                 }
             )
         for m, (i, j) in enumerate(s["pairs"]):
@@ -238,7 +235,8 @@ def _rows(
                     "r2": math.nan,
                     "shape": "reinforcing" if b > 0 else "opposing",
                     "p": s["interaction_p"][m, c],
-                    "can_act": acts(claim_id, names[i]) and acts(claim_id, names[j]),
+                    "can_act": _acts(devices, names[i], claim_id)
+                    and _acts(devices, names[j], claim_id),
                 }
             )
     return rows
