@@ -27,6 +27,10 @@
 #                                                member's; its tables/claims_paper.csv committed
 #   results/tables/realism.csv, figures/realism.{png,pdf}   claims × realism variants
 #
+#   results/engines/<engine>/s<seed>/outcome.json   the paper-style run on one engine and seed: its
+#                                                verdicts and session mean peaks (committed)
+#   results/tables/engines{,_peaks}.csv, figures/engines.{png,pdf}   what changes with the engine
+#
 #   results/guidelines/m<k>/<setup>_<sweep>.csv  one sweep's rows on member k (sims.guidelines, analysis.sweep;
 #                                                committed: the batch's outcome)
 #   results/tables/guidelines{,_points}.csv, saw{,_ttests}.csv   the guidelines and PD_saw vs PD
@@ -39,7 +43,8 @@
 #
 # Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone),
 # claims, panel, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
-# each realism knob, five more configurations: not part of all); guidelines (the paper's future work, issue
+# each realism knob, five more configurations: not part of all); engines (the paper-style run on
+# PyBullet and MuJoCo with several seeds, sims.engine_study: not part of all); guidelines (the paper's future work, issue
 # 18: sweeps and the saw-wave dither; not part of all); a smoke run: --configfile workflow/config/smoke.yaml
 # Every rule has the package code it runs as an input (workflow/rules/common.smk): editing sims/ or
 # analysis/ reruns what depends on it.
@@ -96,6 +101,7 @@ include: "workflow/rules/claims.smk"
 include: "workflow/rules/panel.smk"
 include: "workflow/rules/realism.smk"
 include: "workflow/rules/guidelines.smk"
+include: "workflow/rules/engines.smk"
 
 
 PAPER = [
@@ -140,6 +146,15 @@ rule realism:
     input:
         R("tables/realism.csv"),
         figure("realism"),
+
+
+rule engines:
+    """The paper-style run on each physics engine with several session seeds: per claim the
+    verdict on each engine, per case and direction the mean peaks and a paired test."""
+    input:
+        R("tables/engines.csv"),
+        R("tables/engines_peaks.csv"),
+        figure("engines"),
 
 
 rule guidelines:

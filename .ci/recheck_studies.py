@@ -29,8 +29,9 @@ from sims.config import load
 from sims.guidelines import SWEEPS, batch_points
 from sims.studies import coverage_by_sampling, outcome_path, sample, study_ids
 
-#: Job-seconds of one panel member's or realism variant's configuration on this kind of machine
-#: (measured: panel member 3 regenerated alone, 189 s user + 9 s system), to size the sample.
+#: Job-seconds of one panel member's, realism variant's or engines configuration on this kind of
+#: machine (measured: panel member 3 regenerated alone, 189 s user + 9 s system; an engines
+#: configuration is the reference's sessions on one seed, on MuJoCo cheaper), to size the sample.
 CONFIGURATION_S = 200.0
 #: A session's cost per simulated second (s/s), Setup A and B (sims.bench: 3.25 s for A's
 #: 91.5 s session, 16.65 s for B's 181.5 s), and a batch's fixed cost (its process, the
@@ -50,6 +51,8 @@ DERIVED = [
     "claims.md",
     "report/verdicts.rst",
     "tables/realism.csv",
+    "tables/engines.csv",
+    "tables/engines_peaks.csv",
 ]
 #: The same for the guidelines, made from every batch's rows (where all of them are committed).
 DERIVED_GUIDELINES = [
@@ -65,6 +68,8 @@ DERIVED_RULES = [
     "panel_dependence_validation",
     "claims",
     "realism_table",
+    "engines_outcome",
+    "engines_table",
     "guidelines_table",
 ]
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]  # then the targets, then OPTIONS

@@ -1,4 +1,5 @@
-"""The physics step's convergence: ``python -m analysis.convergence --setup B --substeps 2 4 8``.
+"""The physics step's convergence: ``python -m analysis.convergence --setup B --substeps 2 4 8``
+(``--engine mujoco`` for the MuJoCo plants).
 
 Stick-slip with quantised feedback is chaotic: any perturbation, a smaller step among them,
 reshuffles the trajectory window by window, as another session seed does. So a step is judged the
@@ -105,6 +106,9 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--substeps", type=int, nargs="+", default=[2, 4, 8])
     parser.add_argument("--seeds", type=int, default=4, help="session seeds 0 … N−1 (default 4)")
     parser.add_argument("--cases", nargs="+", default=list(CASES), choices=CASES)
+    parser.add_argument(
+        "--engine", default=None, help="the plants' physics engine (default: the config's)"
+    )
     parser.add_argument("--jobs", type=int, default=2, help="processes (default 2)")
     parser.add_argument("--csv", default=None, help="also write the per-session rows here")
     args = parser.parse_args(argv)
@@ -113,15 +117,19 @@ def main(argv: list[str] | None = None) -> None:
 
     if args.seeds < 2 or min(args.substeps) < 1 or len(set(args.substeps)) < 2:
         parser.error("--seeds must be ≥ 2 and --substeps two or more distinct values ≥ 1")
-    config = load(args.config, [f"setup_{args.setup.lower()}.compensator.friction_source=truth"])
+    overrides = [f"setup_{args.setup.lower()}.compensator.friction_source=truth"]
+    if args.engine is not None:
+        overrides.append(f"engine={args.engine}")
+    config = load(args.config, overrides)
     sessions = step_study(
         config, args.setup, args.substeps, list(range(args.seeds)), tuple(args.cases), args.jobs
     )
     if args.csv:
         write_csv(sessions, args.csv, index=False)
     print(
-        f"Setup {args.setup}: session mean peak force (N) over seeds 0–{args.seeds - 1}, "
-        f"against {max(args.substeps)} physics steps a 1 ms tick (paired t over seeds)"
+        f"Setup {args.setup} on {config.get('engine', 'pybullet')}: session mean peak force (N) "
+        f"over seeds 0–{args.seeds - 1}, against {max(args.substeps)} physics steps a 1 ms tick "
+        "(paired t over seeds)"
     )
     table = step_table(sessions)
     print(table.to_string(index=False, float_format=lambda x: f"{x:.3g}"))

@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b,all,scaling}``.
+"""Benchmarks: ``python -m sims.bench {compensator,setup-a,setup-b,all,scaling,engines}``.
 
 Each prints its figures in one run; none of them is a test (timings vary with the machine). The
 physics step's convergence table, which needs the analysis' peaks, is
@@ -60,12 +60,31 @@ def bench_compensator(n_steps: int = 200_000) -> None:
             print(f"{name} step, {n_joints} joint(s): {us:.2f} µs")
 
 
-def measure_setup(setup: str, config_path: str | None = None) -> dict[str, float]:
-    """One Sec. 5 session of case PD on ``setup``: its closed loop's wall time, the same number
-    of bare ``stepSimulation`` calls on the same plant, writing and reading its log (s)."""
-    import tempfile
+def _bare_steps(plant, n_steps: int) -> float:
+    """The wall time of ``n_steps`` bare physics steps of ``plant`` on its engine (s)."""
+    if plant.engine == "mujoco":
+        from mujoco import mj_step
 
+        model, data = plant.model, plant.data
+        t0 = time.perf_counter()
+        for _ in range(n_steps):
+            mj_step(model, data)
+        return time.perf_counter() - t0
     import pybullet as pb
+
+    step, cid = pb.stepSimulation, plant.client
+    t0 = time.perf_counter()
+    for _ in range(n_steps):
+        step(physicsClientId=cid)
+    return time.perf_counter() - t0
+
+
+def measure_setup(
+    setup: str, config_path: str | None = None, engine: str = "pybullet"
+) -> dict[str, float]:
+    """One Sec. 5 session of case PD on ``setup`` and ``engine``: its closed loop's wall time,
+    the same number of bare physics steps on the same plant, writing and reading its log (s)."""
+    import tempfile
 
     from sims.config import load
     from sims.experiment import run
@@ -74,7 +93,8 @@ def measure_setup(setup: str, config_path: str | None = None) -> dict[str, float
     from sims.sessions import build_session
 
     # The plant's true friction: where the compensator's friction comes from costs nothing a step.
-    config = load(config_path, [f"setup_{setup.lower()}.compensator.friction_source=truth"])
+    overrides = [f"setup_{setup.lower()}.compensator.friction_source=truth", f"engine={engine}"]
+    config = load(config_path, overrides)
     out = {"simulated_s": experimenter_params(config, setup).session_s}
     t0 = time.perf_counter()
     log = run(setup, "PD", 0, config)
@@ -91,11 +111,7 @@ def measure_setup(setup: str, config_path: str | None = None) -> dict[str, float
     # The bare reference: the same plant, built as the run builds it, stepped with no loop around.
     session = build_session(config, setup, "sec5", "PD", 0)
     n_steps = len(log.time_s) * session.plant.params.physics_substeps
-    step, cid = pb.stepSimulation, session.plant.client
-    t0 = time.perf_counter()
-    for _ in range(n_steps):
-        step(physicsClientId=cid)
-    out["bare_s"] = time.perf_counter() - t0
+    out["bare_s"] = _bare_steps(session.plant, n_steps)
     out["n_steps"] = n_steps
     session.close()
     # The floor of any loop that drives this plant from Python at this step: the plant's own
@@ -111,15 +127,18 @@ def measure_setup(setup: str, config_path: str | None = None) -> dict[str, float
     return out
 
 
-def bench_setup(setup: str, config_path: str | None = None) -> None:
+def bench_setup(setup: str, config_path: str | None = None, engine: str = "pybullet") -> None:
     """Print the wall time of one Sec. 5 run on a setup, its real-time factor, the ratio of the
-    closed loop to bare ``stepSimulation`` calls, and what writing and reading the log take."""
-    m = measure_setup(setup, config_path)
+    closed loop to bare physics steps, and what writing and reading the log take."""
+    m = measure_setup(setup, config_path, engine)
     loop_s, bare_s, log_s = m["loop_s"], m["bare_s"], m["log_s"]
-    print(f"Setup {setup}, case PD, {m['simulated_s']:.1f} s simulated, {m['n_steps']} steps")
+    print(
+        f"Setup {setup} on {engine}, case PD, {m['simulated_s']:.1f} s simulated, "
+        f"{m['n_steps']} steps"
+    )
     rtf = m["simulated_s"] / loop_s
     print(f"  closed-loop run:         {loop_s:6.2f} s (real-time factor {rtf:.1f})")
-    print(f"  bare stepSimulation:     {bare_s:6.2f} s  -> loop/bare = {loop_s / bare_s:.2f}")
+    print(f"  bare physics steps:      {bare_s:6.2f} s  -> loop/bare = {loop_s / bare_s:.2f}")
     plant_s = m["plant_s"]
     print(f"  the plant's substeps:    {plant_s:6.2f} s  -> loop/plant = {loop_s / plant_s:.2f}")
     print(f"  writing the MCAP log:    {log_s:6.2f} s  (+{100 * log_s / loop_s:.0f} % of the run)")
@@ -215,6 +234,22 @@ def bench_all(quick: bool = False) -> None:
         print(f"{row:45} {rows.get(row, 'skipped'):>10}  {target}")
 
 
+def bench_engines(config_path: str | None = None) -> None:
+    """Print one table: a Sec. 5 session (case PD) of each setup on each engine, its closed
+    loop, the plant's own substep loop and the bare physics steps (s)."""
+    from sims.plants.engines import ENGINES
+
+    print(f"{'setup':6} {'engine':9} {'session':>8} {'plant loop':>11} {'bare steps':>11}  µs/step")
+    for setup in ("A", "B"):
+        for engine in ENGINES:
+            m = measure_setup(setup, config_path, engine)
+            per_step = 1e6 * m["bare_s"] / m["n_steps"]
+            print(
+                f"{setup:6} {engine:9} {m['loop_s']:7.2f}s {m['plant_s']:10.2f}s "
+                f"{m['bare_s']:10.2f}s  {per_step:6.2f}"
+            )
+
+
 def bench_scaling() -> None:
     """Print how the cost grows: one PD session of each setup at 10 and 30 cycles, and the smoke
     workflow with one seed (16 sessions) and two (32 sessions)."""
@@ -251,9 +286,14 @@ def bench_scaling() -> None:
 def main(argv: list[str] | None = None) -> None:
     """Entry point of ``python -m sims.bench``."""
     parser = argparse.ArgumentParser(prog="python -m sims.bench", description=__doc__)
-    parser.add_argument("what", choices=["compensator", "setup-a", "setup-b", "all", "scaling"])
+    parser.add_argument(
+        "what", choices=["compensator", "setup-a", "setup-b", "all", "scaling", "engines"]
+    )
     parser.add_argument("--quick", action="store_true", help="all: skip the workflow and pytest")
     parser.add_argument("--config", default=None, help="config file (default: the workflow's)")
+    parser.add_argument(
+        "--engine", default="pybullet", help="setup-a, setup-b: the physics engine (pybullet)"
+    )
     args = parser.parse_args(argv)
     if args.what == "compensator":
         bench_compensator()
@@ -261,8 +301,10 @@ def main(argv: list[str] | None = None) -> None:
         bench_all(args.quick)
     elif args.what == "scaling":
         bench_scaling()
+    elif args.what == "engines":
+        bench_engines(args.config)
     else:
-        bench_setup(args.what[-1].upper(), args.config)
+        bench_setup(args.what[-1].upper(), args.config, args.engine)
 
 
 if __name__ == "__main__":

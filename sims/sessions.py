@@ -24,8 +24,9 @@ from sims.params import (
     plant_params,
 )
 from sims.plants.base import Plant
-from sims.plants.setup_a import SetupA, SetupAParams
-from sims.plants.setup_b import SetupB, SetupBParams
+from sims.plants.engines import DEFAULT_ENGINE, plant_class
+from sims.plants.setup_a import SetupAParams
+from sims.plants.setup_b import SetupBParams
 from sims.sensor import ForceSensor
 
 __all__ = ["BUILDERS", "Device", "Session", "build_session", "start_device"]
@@ -47,22 +48,28 @@ class Device:
             self.model.close()
 
 
-def _start_a(params: SetupAParams, hand_mass_kg: float) -> Device:
-    plant = SetupA(params, extra_end_effector_mass_kg=hand_mass_kg)
+def _start_a(params: SetupAParams, hand_mass_kg: float, engine: str = DEFAULT_ENGINE) -> Device:
+    plant = plant_class("A", engine)(params, extra_end_effector_mass_kg=hand_mass_kg)
     inertia = params.motor_mass_kg + params.end_effector_mass_kg + hand_mass_kg
     return Device(plant, None, inertia)
 
 
 def _start_b(
-    params: SetupBParams, hand_mass_kg: float, grip_m, guess_rad, mass_error: float
+    params: SetupBParams,
+    hand_mass_kg: float,
+    grip_m,
+    guess_rad,
+    mass_error: float,
+    engine: str = DEFAULT_ENGINE,
 ) -> Device:
     """Setup B with the hand's mass at the grip, at rest at ``grip_m`` (springs carrying the
     arm's weight as the controller's model computes it), and the experimenter's learned inertia
     there: the arm's Cartesian inertia at the start (rotors in) plus the hand's. The controller's
-    model has its masses off by ``mass_error`` (a fraction)."""
+    model has its masses off by ``mass_error`` (a fraction); the plant runs on ``engine``, the
+    model is the controller's own (PyBullet's inverse dynamics) whatever the engine."""
     model = ArmModel(params, mass_error)
     try:
-        plant = SetupB(params, extra_grip_mass_kg=hand_mass_kg)
+        plant = plant_class("B", engine)(params, extra_grip_mass_kg=hand_mass_kg)
     except BaseException:
         model.close()
         raise
@@ -78,18 +85,24 @@ def _start_b(
     return device
 
 
+def engine_of(config: Mapping) -> str:
+    """The physics engine of the config's plants (``engine``; :mod:`sims.plants.engines`)."""
+    return config.get("engine", DEFAULT_ENGINE)
+
+
 def start_device(
     config: Mapping, setup: str, hand_mass_kg: float = 0.0, grip_m=None, guess_rad=None
 ) -> Device:
     """The plant of ``setup`` at rest, with ``hand_mass_kg`` at its grip; Setup B's grip at
     ``grip_m`` (default: the square's first corner), its IK seeded by ``guess_rad``."""
-    params = plant_params(config, setup)
+    params, engine = plant_params(config, setup), engine_of(config)
     if setup == "A":
-        return _start_a(params, hand_mass_kg)
+        return _start_a(params, hand_mass_kg, engine)
     exp = config["setup_b"]["experiment"]
     grip_m = exp["first_corner_m"] if grip_m is None else grip_m
     guess_rad = exp["initial_guess_rad"] if guess_rad is None else guess_rad
-    return _start_b(params, hand_mass_kg, grip_m, guess_rad, gravity_model_mass_error(config))
+    error = gravity_model_mass_error(config)
+    return _start_b(params, hand_mass_kg, grip_m, guess_rad, error, engine)
 
 
 def controller_of(device: Device, comp) -> Controller:
@@ -147,7 +160,7 @@ def build_a(config: Mapping, spec: ExperimentSpec, case: str, seed: int, identif
     plan = _plan(config, spec, seed)
     m_h = spec.hand.hand_mass_kg
     comp = compensator(config, "A", case, identified)
-    device = _start_a(plant_params(config, "A"), m_h)
+    device = _start_a(plant_params(config, "A"), m_h, engine_of(config))
     hand = Experimenter(spec.hand, plan, device.learned_inertia, spec.hold)
     support = _weight_support(device.plant.params, m_h)
     sensor = _sensor(config, plan, device.plant.n_axes, seed)
@@ -175,7 +188,8 @@ def build_b(config: Mapping, spec: ExperimentSpec, case: str, seed: int, identif
         )
     params = plant_params(config, "B")
     error = gravity_model_mass_error(config)
-    device = _start_b(params, m_h, spec.markers[0], spec.initial_guess_rad, error)
+    guess = spec.initial_guess_rad
+    device = _start_b(params, m_h, spec.markers[0], guess, error, engine_of(config))
     hand = Experimenter(spec.hand, plan, device.learned_inertia, spec.hold)
     support = _weight_support(params, m_h)
     sensor = _sensor(config, plan, device.plant.n_axes, seed)

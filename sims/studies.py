@@ -12,6 +12,10 @@ Which configurations alias the reference: panel member 0 and the realism variant
 the reference configuration itself (sims.panel, sims.realism), so their outcomes are read from
 the reference run instead of being simulated twice.
 
+The **engines** study (:mod:`sims.engine_study`) runs the reference configuration on each physics
+engine with several seeds, ids ``engines/<engine>/s<seed>``; the one with the reference's engine
+and seed is the reference itself (:func:`sims.engine_study.alias`).
+
 The guidelines' **batches** (:mod:`sims.guidelines`: one sweep on one setup and member, its
 points' sessions run in memory in one job and reduced to rows) are the third study: their ids
 ``guidelines/m<k>/<setup>_<sweep>`` (:func:`guideline_ids`) name committed outcomes that CI
@@ -31,6 +35,8 @@ import json
 import re
 from collections.abc import Mapping
 
+from sims.engine_study import alias, engine_config, engine_ids
+from sims.engine_study import id_pattern as engine_id_pattern
 from sims.panel import draw_members, member_config
 from sims.realism import VARIANTS, variant_config
 
@@ -52,8 +58,9 @@ __all__ = [
 ]
 
 #: The studies whose configurations run through the paper's rules.
-STUDIES = ("panel", "realism")
-#: Configurations equal to the reference one: their outcome is the reference's.
+STUDIES = ("panel", "realism", "engines")
+#: Configurations equal to the reference one: their outcome is the reference's (and the engines
+#: study's :func:`sims.engine_study.alias`, which depends on the config).
 ALIASES = ("panel/m00", "realism/all")
 
 
@@ -90,7 +97,7 @@ def realism_ids() -> list[str]:
 def id_pattern() -> str:
     """A regular expression that every configuration id below the results root matches."""
     variants = "|".join(re.escape(v) for v in VARIANTS if f"realism/{v}" not in ALIASES)
-    return rf"panel/m\d\d+|realism/(?:{variants})"
+    return rf"panel/m\d\d+|realism/(?:{variants})|{engine_id_pattern()}"
 
 
 def _derive(config: Mapping, config_id: str) -> dict:
@@ -104,13 +111,17 @@ def _derive(config: Mapping, config_id: str) -> dict:
         out = variant_config(config, name)
         out["results_dir"] = f"{config.get('results_dir', 'results')}/{config_id}"
         return out
+    if study == "engines":
+        return engine_config(config, config_id)
     raise KeyError(config_id)
 
 
 @functools.lru_cache(maxsize=4)
 def _cached(frozen: str) -> dict[str, dict]:
     config = json.loads(frozen)
-    ids = [i for i in ["", *panel_ids(config), *realism_ids()] if i not in ALIASES]
+    aliases = (*ALIASES, alias(config))
+    ids = ["", *panel_ids(config), *realism_ids(), *engine_ids(config)]
+    ids = [i for i in ids if i not in aliases]
     return {i: _derive(config, i) for i in ids}
 
 
@@ -137,7 +148,7 @@ def outcome_path(config_id: str) -> str:
     sample of the studies regenerates and compares byte for byte (a member's verdicts and
     inequalities; a realism variant's claims table)."""
     study, _, _ = config_id.partition("/")
-    if study == "panel":
+    if study in ("panel", "engines"):
         return f"{config_id}/outcome.json"
     if study == "realism":
         return f"{config_id}/tables/claims_paper.csv"
@@ -157,8 +168,8 @@ def guideline_ids(config: Mapping) -> list[str]:
 
 def study_ids(config: Mapping) -> list[str]:
     """Every study configuration whose outcome is committed (the reference and its aliases
-    aside), in a fixed order: the panel's members, the realism variants, the guidelines'
-    batches."""
+    aside), in a fixed order: the panel's members, the realism variants, the engines study's
+    configurations, the guidelines' batches."""
     return [*(i for i in configurations(config) if i), *guideline_ids(config)]
 
 

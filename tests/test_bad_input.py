@@ -93,6 +93,7 @@ CLI_CASES = [
     ("duration-beyond-beat", _set("hand.movement_duration_s=2.0"), "movement_duration_s"),
     ("friction-asymmetry", _set("setup_a.plant.friction_negative_n=100"), "friction"),
     ("friction-source", _set("setup_a.compensator.friction_source=guess"), "friction_source"),
+    ("engine-unknown", _set("engine=bullet"), "engine: 'bullet' is not one of"),
     ("static-below-coulomb", _set("setup_a.plant.static_friction_positive_n=30"),
      "setup_a.plant.static_friction_positive_n"),
     ("static-below-coulomb-b", _set("setup_b.plant.static_friction_nm=[1,1,1]", setup="B"),
@@ -248,6 +249,8 @@ WORKFLOW_CASES = [
         ["guidelines={grids: {dither_frequency_hz: [15, 500]}}"],
         "guidelines.grids.dither_frequency_hz",
     ),
+    ("engine-unknown", ["engine=bullet"], "engine: 'bullet' is not one of"),
+    ("engines-one-seed", ["engines={seeds: [0]}"], "engines.seeds"),
     (
         "halvings-negative",
         ["identification={velocity_gain_halvings: -1}"],

@@ -22,6 +22,8 @@ from analysis.docs_tables import (
     sec5_ttests_markdown,
     sec6_summary_markdown,
 )
+from analysis.engines import claims_markdown as engines_claims_markdown
+from analysis.engines import peaks_markdown as engines_peaks_markdown
 from analysis.guidelines import guidelines_markdown, saw_markdown
 from analysis.panel import members_markdown, summary_markdown, verdict_markdown, verdict_sentence
 from analysis.realism import markdown as realism_markdown
@@ -84,6 +86,14 @@ BLOCKS = {
         lambda: dependence_validation_markdown(
             pd.read_csv(TABLES / "panel_dependence_validation.csv")
         ),
+    ),
+    "engines-claims": (
+        "docs/engines.md",
+        lambda: engines_claims_markdown(pd.read_csv(TABLES / "engines.csv", keep_default_na=False)),
+    ),
+    "engines-peaks": (
+        "docs/engines.md",
+        lambda: engines_peaks_markdown(pd.read_csv(TABLES / "engines_peaks.csv")),
     ),
     "guidelines": (
         "docs/guidelines.md",

@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 from sims.config import ConfigError, load
 from sims.params import setup_b_params
 from sims.plants.drive import DriveStiffness
-from sims.plants.setup_b import SetupB
+from sims.plants.engines import plant_class
 
 POSE = [0.0, 0.8, 1.5]
 
@@ -69,7 +69,7 @@ def test_bad_drive_values_are_refused():
 
 
 @pytest.mark.parametrize("torque_nm", [3.0, 15.0, 40.0])
-def test_the_plants_spring_follows_the_curve_in_each_segment(torque_nm):
+def test_the_plants_spring_follows_the_curve_in_each_segment(torque_nm, engine):
     """Setup B's inlined spring: a rotor wound to carry ``torque_nm`` (below T1, between T1 and T2,
     above T2 on the defaults) against a locked link, at rest, is accelerated in one physics step
     by exactly −τ(δ)/J_r: its velocity after one step is −τ(δ) h / J_r within 1e-9 (no gravity,
@@ -77,7 +77,7 @@ def test_the_plants_spring_follows_the_curve_in_each_segment(torque_nm):
     params = dataclasses.replace(
         setup_b_params(load()), gravity_m_per_s2=0.0, joint_damping_ratio=0.0, physics_substeps=1
     )
-    plant = SetupB(params)
+    plant = plant_class("B", engine)(params)
     try:
         plant.set_coulomb_friction([1e6, 1e6, 1e6])
         drive = params.drive_stiffness()[0]

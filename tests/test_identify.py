@@ -105,9 +105,9 @@ def test_identification_keeps_working_with_the_realism_knobs_on(setup, joint):
         assert laws[joint].positive < level < 1.10 * loaded
 
 
-def test_ramp_staircase_setup_a():
+def test_ramp_staircase_setup_a(engine):
     """Fig. 3(a): no count below K_b · 5 µm, then one count every K_b · 5 µm newtons."""
-    config = load()
+    config = load(None, [f"engine={engine}"])
     p = setup_a_params(config)
     ramp = ramp_test("A", config)
     counts = np.round(ramp["encoder_displacement"] / p.encoder_resolution_m).to_numpy()
@@ -119,9 +119,9 @@ def test_ramp_staircase_setup_a():
     assert force[-1] > p.friction_positive_n  # it ran to breakaway
 
 
-def test_ramp_presliding_visible_on_setup_b():
+def test_ramp_presliding_visible_on_setup_b(engine):
     """Fig. 3(b): the fine encoder shows presliding well before breakaway."""
-    config = load()
+    config = load(None, [f"engine={engine}"])
     ramp = ramp_test("B", config)
     p = setup_b_params(config)
     before = ramp[ramp["actuator_force"] < 0.5 * p.friction_nm[0]]

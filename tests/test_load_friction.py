@@ -11,8 +11,8 @@ from hypothesis import strategies as st
 
 from sims.config import ConfigError, load
 from sims.params import setup_b_params
+from sims.plants.engines import plant_class
 from sims.plants.friction import AxisFriction, LoadFriction
-from sims.plants.setup_b import SetupB
 
 POSE = [0.0, 0.8, 1.5]
 #: eRob80:100's M5 fit (Rhoban/bam, params/erob80_100/m5.json): friction_base, friction_stribeck,
@@ -105,10 +105,10 @@ def params():
     return dataclasses.replace(setup_b_params(load()), gravity_m_per_s2=0.0)
 
 
-def joint0_alone(params) -> SetupB:
-    """Setup B with joints 1 and 2 held (friction 1e6 N m, rotors locked); joint 0 keeps its
-    configured friction and load shares; no gravity."""
-    plant = SetupB(params)
+def joint0_alone(params, engine: str):
+    """Setup B on ``engine`` with joints 1 and 2 held (friction 1e6 N m, rotors locked); joint 0
+    keeps its configured friction and load shares; no gravity."""
+    plant = plant_class("B", engine)(params)
     plant.reset(POSE)
     mine = params.joint_friction()[0]
     held = AxisFriction(1e6, 1e6, 1e6, 1e6, params.stribeck_velocity_rad_per_s, 0.0)
@@ -138,11 +138,11 @@ def backdrive_until_it_moves(plant, rate_nm_per_s=2.0, limit_nm=40.0):
     raise AssertionError("no breakaway")
 
 
-def test_breakaway_backdriven_from_outside_is_higher_by_the_external_share(params):
+def test_breakaway_backdriven_from_outside_is_higher_by_the_external_share(params, engine):
     """Backdriven by the hand with the rotor free (the drive carries almost nothing), joint 0
     breaks away where the external torque τ_e equals S + (K_e + K_es) τ_e, i.e. at
     S / (1 − K_e − K_es) = 1.34 S on the defaults, within 1 %."""
-    plant = joint0_alone(params)
+    plant = joint0_alone(params, engine)
     try:
         s = params.static_friction_nm[0]
         expected = s / (1 - params.load_friction_external - params.load_friction_external_stribeck)
@@ -152,12 +152,12 @@ def test_breakaway_backdriven_from_outside_is_higher_by_the_external_share(param
         plant.close()
 
 
-def test_breakaway_driven_by_the_motor_is_at_the_static_level(params):
+def test_breakaway_driven_by_the_motor_is_at_the_static_level(params, engine):
     """Driven by its own motor (no external torque), joint 0 breaks away where the drive's torque
     equals S + (K_m + K_ms) τ_m: S / (1 − K_m − K_ms), within 1 % of S itself."""
     from conftest import ramp_link_until_it_moves
 
-    plant = joint0_alone(params)
+    plant = joint0_alone(params, engine)
     try:
         s = params.static_friction_nm[0]
         expected = s / (1 - params.load_friction_motor - params.load_friction_motor_stribeck)
@@ -168,10 +168,10 @@ def test_breakaway_driven_by_the_motor_is_at_the_static_level(params):
         plant.close()
 
 
-def test_sticking_is_exact_below_the_loaded_breakaway(params):
+def test_sticking_is_exact_below_the_loaded_breakaway(params, engine):
     """Pushed from outside at 1.25 S (above S, below the loaded breakaway 1.34 S) for 1 s, joint 0
     does not move by a nanoradian: the load share holds it, with no creep."""
-    plant = joint0_alone(params)
+    plant = joint0_alone(params, engine)
     try:
         s = params.static_friction_nm[0]
         unit = push_direction(plant)
@@ -189,7 +189,7 @@ def test_sticking_is_exact_below_the_loaded_breakaway(params):
         plant.close()
 
 
-def test_the_geometry_held_for_five_periods_is_within_a_percent():
+def test_the_geometry_held_for_five_periods_is_within_a_percent(engine):
     """The load shares use the arm's gravity torques and Jacobian refreshed every
     GEOMETRY_TICKS periods: while the arm swings at about 1 rad/s (joint 0 driven by its motor,
     gravity on), the external torque from the held geometry stays within 1 % of the torque's
@@ -197,7 +197,7 @@ def test_the_geometry_held_for_five_periods_is_within_a_percent():
     from sims.plants.setup_b import GEOMETRY_TICKS
 
     params = setup_b_params(load())
-    plant = SetupB(params)
+    plant = plant_class("B", engine)(params)
     try:
         plant.reset(POSE)
         plant.set_coulomb_friction([0.0, 1e6, 1e6])

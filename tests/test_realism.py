@@ -15,6 +15,7 @@ from sims.config import ConfigError, load
 from sims.controller import ArmModel
 from sims.params import setup_a_params, setup_b_params
 from sims.plants.base import ActuationDelay
+from sims.plants.engines import plant_class
 from sims.plants.friction import AxisFriction
 from sims.plants.setup_a import SetupA
 from sims.plants.setup_b import SetupB
@@ -117,7 +118,7 @@ def test_static_below_coulomb_is_refused(a_params):
 
 
 # -- Setup A ---------------------------------------------------------------------------------------
-def test_breakaway_at_the_static_level_then_sliding_at_the_coulomb_level(a_params):
+def test_breakaway_at_the_static_level_then_sliding_at_the_coulomb_level(a_params, engine):
     """A slow ramp breaks the end-effector away at S_p (+x) and S_n (−x), within 1 %; a push of
     F + 5 N then keeps it sliding at v = 5 N / c with the friction the plant logs equal to
     −F_p(v) − c v (F_n(v) + ...) within 1 % — the Coulomb level, not the breakaway one."""
@@ -126,7 +127,7 @@ def test_breakaway_at_the_static_level_then_sliding_at_the_coulomb_level(a_param
         (+1, p.static_friction_positive_n, p.friction_positive_n),
         (-1, p.static_friction_negative_n, p.friction_negative_n),
     ):
-        plant = SetupA(p)
+        plant = plant_class("A", engine)(p)
         try:
             assert ramp_until_moving(plant, d) == pytest.approx(static, rel=0.01)
             for _ in range(1000):  # 1 s: many times m/c
@@ -139,7 +140,7 @@ def test_breakaway_at_the_static_level_then_sliding_at_the_coulomb_level(a_param
             plant.close()
 
 
-def test_stribeck_curve_from_a_slow_velocity_sweep(a_params):
+def test_stribeck_curve_from_a_slow_velocity_sweep(a_params, engine):
     """A stiff velocity servo on the end-effector at 0.01 … 0.2 m/s: the friction the plant
     applies follows F_p + (S_p − F_p) exp(−(v/v_s)²) + c v within 1 % (v_s = 5 cm/s here so that
     the servo, 0.25 ms a tick, stays stiffer than the curve's negative slope)."""
@@ -147,7 +148,7 @@ def test_stribeck_curve_from_a_slow_velocity_sweep(a_params):
         a_params, stribeck_velocity_m_per_s=0.05, control_period_s=2.5e-4, physics_substeps=1
     )
     law = p.axis_friction()
-    plant = SetupA(p)
+    plant = plant_class("A", engine)(p)
     measured, expected = [], []
     try:
         for v_target in (0.01, 0.03, 0.05, 0.08, 0.12, 0.2):
@@ -163,13 +164,13 @@ def test_stribeck_curve_from_a_slow_velocity_sweep(a_params):
     assert -measured[0] > -measured[-1] - 50.0 * 0.19  # the curve falls from 1 to 20 cm/s
 
 
-def test_a_slow_drag_through_the_belt_sticks_and_slips(a_params):
+def test_a_slow_drag_through_the_belt_sticks_and_slips(a_params, engine):
     """The motor side dragged at 1 mm/s through the belt: with stiction the end-effector
     alternates between sticking (zero velocity) and slipping faster than the drag; without
     stiction (S = F) it slides smoothly at the drag speed."""
 
     def drag(params):
-        plant = SetupA(params)
+        plant = plant_class("A", engine)(params)
         T, kp, kd = params.control_period_s, 5e4, 500.0
         velocities = []
         try:
@@ -195,10 +196,10 @@ def test_a_slow_drag_through_the_belt_sticks_and_slips(a_params):
     assert np.abs(smooth - 1e-3).max() < 2e-4
 
 
-def test_truth_logs_the_friction_the_plant_applies(a_params):
+def test_truth_logs_the_friction_the_plant_applies(a_params, engine):
     """A 10 N push at rest with F_p ≠ F_n: the logged friction balances the push and the belt
     (the issue's −5.000 N where −10 N was applied, now −10 N)."""
-    plant = SetupA(a_params)
+    plant = plant_class("A", engine)(a_params)
     try:
         for _ in range(200):
             plant.advance(0.0, 10.0)
@@ -209,10 +210,10 @@ def test_truth_logs_the_friction_the_plant_applies(a_params):
         plant.close()
 
 
-def test_the_actuation_delay_is_seen_in_a_step(a_params):
+def test_the_actuation_delay_is_seen_in_a_step(a_params, engine):
     """With d = 2 ticks, a 10 N command from tick 10 is applied from tick 12: the motor side
     stays still through tick 11 and moves after tick 12 (the end-effector held by friction)."""
-    plant = SetupA(dataclasses.replace(a_params, actuation_delay_ticks=2))
+    plant = plant_class("A", engine)(dataclasses.replace(a_params, actuation_delay_ticks=2))
     applied, velocity = [], []
     try:
         for k in range(20):
@@ -221,7 +222,8 @@ def test_the_actuation_delay_is_seen_in_a_step(a_params):
     finally:
         plant.close()
     assert applied == [0.0] * 12 + [10.0] * 8
-    assert velocity[11] == 0.0 and velocity[12] > 0.0
+    # still: 0 on Bullet, round-off (1e-19 m/s) on MuJoCo, against 5e-3 m/s once 10 N acts a tick
+    assert abs(velocity[11]) < 1e-12 and velocity[12] > 1e-3
 
 
 @given(st.integers(0, 5), st.lists(st.floats(-1e3, 1e3), min_size=1, max_size=30))
@@ -234,10 +236,10 @@ def test_delay_line_shifts_by_d_ticks(d, commands):
 
 # -- Setup B ---------------------------------------------------------------------------------------
 @pytest.mark.parametrize("i", [0, 1, 2])
-def test_setup_b_breaks_away_at_its_static_level(b_params, i):
+def test_setup_b_breaks_away_at_its_static_level(b_params, i, engine):
     """A slow motor-torque ramp moves link i when the drive's torque reaches S_i, within 1 %
     (no gravity, the other joints locked)."""
-    plant = SetupB(dataclasses.replace(b_params, gravity_m_per_s2=0.0))
+    plant = plant_class("B", engine)(dataclasses.replace(b_params, gravity_m_per_s2=0.0))
     try:
         plant.reset(POSE)
         locked = AxisFriction(1e6, 1e6, 1e6, 1e6, 0.0, 0.0)

@@ -14,7 +14,7 @@ from sims.config import ConfigError, load
 from sims.experiment import run, run_to_file
 from sims.log import TOPICS, message_class, read_log
 from sims.params import setup_a_params
-from sims.plants.setup_a import SetupA
+from sims.plants.engines import plant_class
 
 
 @pytest.fixture(scope="module")
@@ -22,7 +22,7 @@ def params():
     return setup_a_params(load())
 
 
-def test_belt_mode_frequency(params):
+def test_belt_mode_frequency(params, engine):
     """Free two-mass oscillation at (1/2π) sqrt(K_b (1/m_m + 1/m_e)), within 2 %."""
     free = dataclasses.replace(
         params,
@@ -33,7 +33,7 @@ def test_belt_mode_frequency(params):
     )
     mm, me = free.motor_mass_kg, free.end_effector_mass_kg
     expected_hz = math.sqrt(free.belt_stiffness_n_per_m * (1 / mm + 1 / me)) / (2 * math.pi)
-    plant = SetupA(free)
+    plant = plant_class("A", engine)(free)
     try:
         plant.set_coulomb_friction(0.0)
         plant.reset(10e-6, 0.0)
@@ -51,9 +51,9 @@ def test_belt_mode_frequency(params):
     assert measured_hz == pytest.approx(expected_hz, rel=0.02)
 
 
-def test_viscous_slope(params):
+def test_viscous_slope(params, engine):
     """With a constant push F > F_p the end-effector settles at v = (F − F_p)/c."""
-    plant = SetupA(params)
+    plant = plant_class("A", engine)(params)
     try:
         force = params.friction_positive_n + 20.0
         for _ in range(1000):  # 1 s: many times the mechanical time constant m/c
@@ -64,9 +64,9 @@ def test_viscous_slope(params):
     assert v == pytest.approx(20.0 / params.viscous_friction_n_s_per_m, rel=0.01)
 
 
-def test_encoder_resolution(params):
+def test_encoder_resolution(params, engine):
     assert params.encoder_resolution_m == pytest.approx(5e-6)  # 0.02 m / 4000, Sec. 2.1
-    plant = SetupA(params)
+    plant = plant_class("A", engine)(params)
     try:
         for x, counts in ((0.0, 0), (4.9e-6, 0), (5.1e-6, 1), (-0.1e-6, -1), (1e-3 + 1e-9, 200)):
             plant.reset(x, 0.0)
@@ -75,9 +75,9 @@ def test_encoder_resolution(params):
         plant.close()
 
 
-def test_fig3_staircase_step(params):
+def test_fig3_staircase_step(params, engine):
     """End-effector stuck, actuator force ramped: one more count every K_b · 5 µm newtons."""
-    plant = SetupA(params)
+    plant = plant_class("A", engine)(params)
     try:
         plant.set_coulomb_friction(1e4)  # stuck whatever the belt does
         T, rate = params.control_period_s, 2.0  # N/s: slow against the 200 Hz belt mode
@@ -101,8 +101,8 @@ TRUTH = [f"setup_{s}.compensator.friction_source=truth" for s in "ab"]
 SMALL = ["experiment.n_cycles=2", *TRUTH]
 
 
-def test_same_seed_identical_log_message_by_message(tmp_path):
-    config = load(None, SMALL)
+def test_same_seed_identical_log_message_by_message(tmp_path, engine):
+    config = load(None, [*SMALL, f"engine={engine}"])
     a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
     run_to_file("A", "PD", 3, config, a, show_progress=False)
     run_to_file("A", "PD", 3, config, b, show_progress=False)
@@ -240,12 +240,12 @@ def test_halving_the_physics_step_does_not_change_the_peaks():
 
 
 @pytest.mark.parametrize("case", ["C", "P"])
-def test_static_state_stable_with_end_effector_held(params, case):
+def test_static_state_stable_with_end_effector_held(params, case, engine):
     """K < K_b: with the end-effector stuck, the compensator's negative-spring feedback on the motor
     mass (net K_b − K > 0) leaves the static state stable: a kick settles and f stops changing."""
     from sims.params import compensator
 
-    plant = SetupA(params)
+    plant = plant_class("A", engine)(params)
     try:
         plant.set_coulomb_friction(1e4)
         comp = compensator(load(None, TRUTH), "A", case)

@@ -11,6 +11,7 @@ from sims.config import load
 from sims.controller import ArmModel
 from sims.experiment import run, run_to_file
 from sims.params import setup_b_params
+from sims.plants.engines import plant_class
 from sims.plants.setup_b import LINK_JOINTS, SetupB
 
 POSE = [0.0, 0.8, 1.5]  # rad: elbow up, the experiment's posture
@@ -28,10 +29,10 @@ def only_joint(plant, i, friction):
 
 
 @pytest.mark.parametrize("i", [0, 1, 2])
-def test_breakaway_at_the_coulomb_level(params, i):
+def test_breakaway_at_the_coulomb_level(params, i, engine):
     """A slow motor-torque ramp moves link i when the drive's torque reaches F_c, within 1 %
     (no gravity, the other joints locked)."""
-    plant = SetupB(dataclasses.replace(params, gravity_m_per_s2=0.0))
+    plant = plant_class("B", engine)(dataclasses.replace(params, gravity_m_per_s2=0.0))
     try:
         plant.reset(POSE)
         only_joint(plant, i, params.friction_nm[i])
@@ -42,7 +43,7 @@ def test_breakaway_at_the_coulomb_level(params, i):
 
 
 @pytest.mark.parametrize("i", [0, 1, 2])
-def test_joint_mode_frequency(params, i):
+def test_joint_mode_frequency(params, i, engine):
     """Free oscillation of rotor against link at sqrt(K (1/J_rotor + 1/J_link)) / 2π, within 3 %
     (no friction, no damping, no gravity, the other joints locked)."""
     free = dataclasses.replace(
@@ -51,15 +52,11 @@ def test_joint_mode_frequency(params, i):
         joint_damping_ratio=0.0,
         viscous_friction_nm_s_per_rad=(0.0, 0.0, 0.0),
     )
-    plant = SetupB(free)
+    plant = plant_class("B", engine)(free)
     try:
         plant.reset(POSE, [q + (1e-4 if j == i else 0.0) for j, q in enumerate(POSE)])
         only_joint(plant, i, 0.0)
-        import pybullet as pb
-
-        mass = np.array(
-            pb.calculateMassMatrix(plant.body, [*POSE, *POSE], physicsClientId=plant.client)
-        )
+        mass = plant.mass_matrix()
         j_link, j_rotor = mass[i, i], free.reflected_inertia_kg_m2[i]
         k = free.joint_stiffness_nm_per_rad[i]
         expected_hz = math.sqrt(k * (1 / j_rotor + 1 / j_link)) / (2 * math.pi)
@@ -88,10 +85,10 @@ def hold(plant, model, seconds, compensate):
     return drift / np.array(res)
 
 
-def test_gravity_compensation_holds_the_arm(params):
+def test_gravity_compensation_holds_the_arm(params, engine):
     """With no hand, gravity compensation from the encoders holds the arm: every link drifts by
     less than one encoder count (link side) over 5 s. Without it the arm sags (the check bites)."""
-    plant, model = SetupB(params), ArmModel(params)
+    plant, model = plant_class("B", engine)(params), ArmModel(params)
     try:
         plant.reset(POSE)
         plant.preload_springs(model.gravity_torque_nm(plant.link_angles_rad()))
@@ -104,10 +101,10 @@ def test_gravity_compensation_holds_the_arm(params):
         model.close()
 
 
-def test_encoder_resolution(params):
+def test_encoder_resolution(params, engine):
     # 65,536 counts/rev on the motor, divided by N (Sec. 2.1)
     assert params.encoder_resolution_rad[1] == pytest.approx(2 * math.pi / 65536 / 224)
-    plant = SetupB(params)
+    plant = plant_class("B", engine)(params)
     try:
         r = params.encoder_resolution_rad
         plant.reset(POSE, [0.4 * r[0], 1.6 * r[1], -0.2 * r[2]])
@@ -137,8 +134,8 @@ TRUTH = [f"setup_{s}.compensator.friction_source=truth" for s in "ab"]
 SMALL = ["experiment.n_cycles=1", *TRUTH]
 
 
-def test_same_seed_identical_log(tmp_path):
-    config = load(None, SMALL)
+def test_same_seed_identical_log(tmp_path, engine):
+    config = load(None, [*SMALL, f"engine={engine}"])
     a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
     run_to_file("B", "PD", 2, config, a, show_progress=False)
     run_to_file("B", "PD", 2, config, b, show_progress=False)

@@ -33,7 +33,11 @@ def test_the_reference_comes_first_and_every_member_and_variant_follows(config):
     members = config["panel"]["members"]
     assert ids[0] == "" and configs[""] == config
     assert ids[1:members] == [f"panel/m{m:02d}" for m in range(1, members)]
-    assert ids[members:] == [f"realism/{v}" for v in VARIANTS if v != "all"]
+    n_variants = len(VARIANTS) - 1
+    assert ids[members : members + n_variants] == [f"realism/{v}" for v in VARIANTS if v != "all"]
+    # the engines study, less its seed-0 PyBullet configuration: the reference itself
+    engines = [f"engines/{e}/s{k}" for e in ("pybullet", "mujoco") for k in (0, 1, 2, 3)]
+    assert ids[members + n_variants :] == engines[1:]
     assert not set(ALIASES) & set(ids)  # member 0 and "all" are the reference itself
     assert all(re.fullmatch(id_pattern(), i) for i in ids[1:])
     assert not re.fullmatch(id_pattern(), "realism/all")
@@ -49,6 +53,29 @@ def test_a_configuration_is_what_its_study_derives(config):
     delay["results_dir"] = "results/realism/delay"
     assert configs["realism/delay"] == delay
     assert configurations(config) is configs  # cached: the same object for the same config
+
+
+def test_the_engines_study_pairs_the_engines_by_seed(config):
+    """engines/<engine>/s<k> is the reference with that engine and seed alone; the one with the
+    reference's engine and seed is the reference (not run twice); a reference of several seeds,
+    or of a seed the study has not, aliases none."""
+    from sims.engine_study import alias, engine_config
+
+    configs = configurations(config)
+    mujoco = configs["engines/mujoco/s2"]
+    assert mujoco["engine"] == "mujoco" and mujoco["seeds"] == [2]
+    assert mujoco["results_dir"] == "results/engines/mujoco/s2"
+    assert {k: v for k, v in mujoco.items() if k not in ("engine", "seeds", "results_dir")} == {
+        k: v for k, v in config.items() if k not in ("engine", "seeds", "results_dir")
+    }
+    assert alias(config) == "engines/pybullet/s0" and "engines/pybullet/s0" not in configs
+    same = engine_config(config, "engines/pybullet/s0")
+    assert {**same, "results_dir": config["results_dir"]} == config
+    assert alias({**config, "seeds": [0, 1]}) is None
+    assert alias({**config, "seeds": [7]}) is None
+    assert alias({**config, "engine": "mujoco"}) == "engines/mujoco/s0"
+    assert re.fullmatch(id_pattern(), "engines/mujoco/s3")
+    assert outcome_path("engines/mujoco/s3") == "engines/mujoco/s3/outcome.json"
 
 
 def test_outcome_paths(config):

@@ -19,8 +19,8 @@ workflow = pytest.mark.workflow
 
 @pytest.fixture(scope="module")
 def smoke_work(tmp_path_factory):
-    """The smoke run of the default target, the guidelines and the report, from another
-    directory: (the command, the directory it runs in, the environment)."""
+    """The smoke run of the default target, the guidelines, the engines study and the report,
+    from another directory: (the command, the directory it runs in, the environment)."""
     work = tmp_path_factory.mktemp("workflow")
     env = copy_project(work)
     smoke, run = smoke_elsewhere(work)
@@ -28,7 +28,7 @@ def smoke_work(tmp_path_factory):
     stale = run / "results-smoke" / "runs" / "A" / "sec5" / "NC" / ".seed0.mcap.k9x2.tmp"
     stale.parent.mkdir(parents=True)
     stale.write_bytes(b"half a log")
-    for extra in ([], ["guidelines"], ["--report", "results-smoke/report.html"]):
+    for extra in ([], ["guidelines"], ["engines"], ["--report", "results-smoke/report.html"]):
         # a target before --configfile, which takes every word after it
         cmd = [*smoke[:3], *extra, *smoke[3:], "-q", "rules"]
         done = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
@@ -236,6 +236,38 @@ def test_dry_run_of_the_panel_is_consistent():
     paper = _job_counts("paper", "--forceall")
     assert not any(rule.startswith("panel") or rule.endswith("_study") for rule in paper)
     assert paper["paper_claims"] == "1" and "claims" not in paper
+
+
+@workflow
+def test_the_engines_study_ran_on_both_engines_paired_by_seed(smoke):
+    """The smoke engines study: an outcome for each engine and seed (PyBullet's seed 0 read from
+    the reference run), every claim on every engine and seed, and every case and direction of
+    both setups and experiments with both engines' means and a paired test over the two seeds."""
+    import json
+
+    reference = pd.read_csv(smoke / "tables" / "claims_paper.csv", keep_default_na=False)
+    alias = json.loads((smoke / "engines" / "pybullet" / "s0" / "outcome.json").read_text())
+    assert alias["verdicts"] == reference[["id", "verdict"]].to_dict("records")
+    assert not (smoke / "engines" / "pybullet" / "s0" / "tables").exists()  # not run twice
+    claims = pd.read_csv(smoke / "tables" / "engines.csv", keep_default_na=False)
+    assert list(claims["id"]) == list(reference["id"])
+    for column in ("pybullet_s0", "pybullet_s1", "mujoco_s0", "mujoco_s1", "engine_dependent"):
+        assert column in claims.columns
+    peaks = pd.read_csv(smoke / "tables" / "engines_peaks.csv")
+    assert set(peaks["setup"]) == {"A", "B"} and set(peaks["experiment"]) == {"sec5", "sec6"}
+    assert (peaks["n_seeds"] == 2).all() and peaks["p_paired"].notna().any()
+    assert (peaks["mujoco_mean_n"] > 0).all()
+    assert (smoke / "figures" / "engines.png").stat().st_size > 10_000
+
+
+def test_dry_run_of_the_engines_target_is_consistent():
+    """`snakemake -n engines`: every engine and seed but the reference's own is a configuration
+    whose sessions and claims are jobs of the DAG; one outcome each, then the tables and the
+    figure."""
+    counts = _job_counts("engines", "--forceall")
+    assert counts["simulate_study"] == str(7 * 16)  # 2 engines × 4 seeds, less the reference
+    assert counts["paper_claims"] == "8" and counts["engines_outcome"] == "8"
+    assert counts["engines_table"] == counts["engines_figure"] == "1"
 
 
 def test_dry_run_of_the_realism_target_is_consistent():

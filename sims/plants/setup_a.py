@@ -149,6 +149,7 @@ class SetupA:
         Mass rigidly attached to the end-effector, e.g. the experimenter's hand.
     """
 
+    engine = "pybullet"
     n_joints = 1
 
     def __init__(self, params: SetupAParams, extra_end_effector_mass_kg: float = 0.0) -> None:

@@ -242,6 +242,7 @@ class SetupB:
         hand's to carry, see :mod:`sims.hand`).
     """
 
+    engine = "pybullet"
     n_joints = 3
     n_axes = 3
 
@@ -270,6 +271,11 @@ class SetupB:
             self.body, ROTOR_JOINTS, pb.VELOCITY_CONTROL, forces=[0.0] * 3, physicsClientId=cid
         )
         self._joints = [*LINK_JOINTS, *ROTOR_JOINTS]
+        self._init_common(params)
+
+    def _init_common(self, params: SetupBParams) -> None:
+        """What every engine's plant sets up alike, once its bodies exist: the drives, the
+        friction, the delay line, and the arm at rest at zero."""
         self._k = list(params.joint_stiffness_nm_per_rad)
         self._drives = params.drive_stiffness()
         self._springs = tuple(d.terms() for d in self._drives)
@@ -282,12 +288,16 @@ class SetupB:
         self.reset((0.0, 0.0, 0.0))
 
     # -- configuration ---------------------------------------------------------------------------
+    def mass_matrix(self) -> np.ndarray:
+        """The joint-space mass matrix at the current pose (kg m²; the links, then the rotors)."""
+        return np.array(
+            pb.calculateMassMatrix(self.body, self._positions6(), physicsClientId=self.client)
+        )
+
     def _spring_damping(self) -> list[float]:
         """c_i = 2 ζ sqrt(K_i μ_i) with K_i the drive's low-torque K1 and μ_i the two-inertia
         reduced inertia at the current pose."""
-        m = np.array(
-            pb.calculateMassMatrix(self.body, self._positions6(), physicsClientId=self.client)
-        )
+        m = self.mass_matrix()
         out = []
         for i, (li, ri) in enumerate(zip(LINK_JOINTS, range(3, 6), strict=True)):
             j_link, j_rotor = m[li, li], m[ri, ri]
@@ -350,9 +360,7 @@ class SetupB:
         The drives' damping is set here, from the joint damping ratio at this pose.
         """
         rotor = link_angles_rad if rotor_angles_rad is None else rotor_angles_rad
-        for joints, values in ((LINK_JOINTS, link_angles_rad), (ROTOR_JOINTS, rotor)):
-            for j, q in zip(joints, values, strict=True):
-                pb.resetJointState(self.body, j, q, 0.0, physicsClientId=self.client)
+        self._place(link_angles_rad, rotor)
         self._state = self._read()
         self._grip = None
         self._delay.clear()
@@ -360,6 +368,11 @@ class SetupB:
         # The drives' damping gives ζ to each joint's two-inertia mode at this pose.
         self._c = self._spring_damping()
         self._drive = self.spring_torque_nm()
+
+    def _place(self, link_angles_rad, rotor_angles_rad) -> None:
+        for joints, values in ((LINK_JOINTS, link_angles_rad), (ROTOR_JOINTS, rotor_angles_rad)):
+            for j, q in zip(joints, values, strict=True):
+                pb.resetJointState(self.body, j, q, 0.0, physicsClientId=self.client)
 
     def preload_springs(self, torques_nm: list[float]) -> None:
         """Wind the springs so that they carry these link torques (the arm's weight, as the

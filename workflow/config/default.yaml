@@ -11,6 +11,7 @@ seeds: [0]                    # one session per case: 30 cycles give the paper's
 cases: [NC, C, CD, P, PD]     # Sec. 5
 sec6_cases: [alpha_N, alpha_H, algFC2]  # Sec. 6.2
 control_period_s: 0.001       # T, Sec. 5 ("T = 0.001 s")
+engine: pybullet              # chosen: the engine every committed result but the engines study ran on (mujoco: docs/engines.md)
 
 experiment:
   n_cycles: 30                # Sec. 5.1: 30 cycles of square-wave-like motion
@@ -143,6 +144,9 @@ hand:
   damping_n_s_per_m: 50.0                # [measured] Tsuji 1995: endpoint damping 5–50 N s/m; the top of the range, as the stiffness (docs/model.md)
   correction_gain_n_per_m_s: 1000.0      # [chosen] B_h K_h / (m K_v) ≥ 5 for either device's inertia m (sims/hand.py)
   correction_leak_s: 0.1                 # [chosen] past the plan, the extra push is released within a reaction time
+
+engines:                                 # the paper-style run on each physics engine (sims.engine_study; docs/engines.md; `snakemake engines`)
+  seeds: [0, 1, 2, 3]                    # chosen: four session seeds a case and engine, paired across engines, the replicates of a test with the session as the unit (as the physics step's convergence table)
 
 panel:                                   # the claims over simulated experimenters and devices (sims.panel, analysis.panel; docs/panel.md)
   members: 48                            # chosen: M = 48 members, member 0 the configuration above (the paper-style run): the largest number the pilot's power table asks for, up to its cap max_members (tables/panel_power.csv: 3 claims need 21–26, 8 more than 48)

@@ -9,6 +9,8 @@ figures:
   fig06_first_window: 2
   fig08_first_window: 4
   sec6_movement: 1
+engines:
+  seeds: [0, 1]       # two seeds: the engines study's whole path (a paired test needs two)
 panel:
   members: 2          # member 0 and one drawn member: the panel's whole path, at a smoke run's cost
   pilot_members: 2    # the two are the pilot

@@ -70,7 +70,7 @@ def _code(package):
 
 #: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
 #: analysis stages are downstream of the simulations, so a sims edit reruns them too).
-#: (sims/panel.py, sims/realism.py and sims/studies.py derive the studies' configurations: a
+#: (sims/panel.py, sims/realism.py, sims/engine_study.py and sims/studies.py derive the studies' configurations: a
 #: configuration's values reach its jobs through their parameters, so editing those modules
 #: reruns only what they change; sims/guidelines.py defines the sweeps, an input of their
 #: batches only.)
@@ -78,6 +78,7 @@ NOT_SIMULATED = (
     "sims/panel.py",
     "sims/realism.py",
     "sims/studies.py",
+    "sims/engine_study.py",
     "sims/guidelines.py",
     "sims/layout.py",  # the Foxglove layout: no rule runs it
 )
@@ -92,6 +93,7 @@ STUDY_ANALYSIS = (
     "analysis/guidelines.py",
     "analysis/sweep.py",
     "analysis/realism.py",
+    "analysis/engines.py",
     "analysis/docs_tables.py",  # the docs' tables: no rule runs it
 )
 CLAIMS_CODE = [
@@ -120,7 +122,16 @@ def code(name):
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
 #: that changing them does not rerun the sessions.
 ANALYSIS_ONLY = {"experiment": ("window_s",), "sec6": ("rest_window_s", "rest_band_m")}
-SIM_KEYS = ("control_period_s", "experiment", "sec6", "setup_a", "setup_b", "hand", "force_sensor")
+SIM_KEYS = (
+    "engine",
+    "control_period_s",
+    "experiment",
+    "sec6",
+    "setup_a",
+    "setup_b",
+    "hand",
+    "force_sensor",
+)
 
 
 def sim_config(c=None):

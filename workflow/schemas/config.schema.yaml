@@ -45,6 +45,14 @@ properties:
     minItems: 1
     uniqueItems: true
     default: [alpha_N, alpha_H, algFC2]
+  engine:
+    description: >
+      The physics engine of every plant of a run: pybullet (the reference, every committed result
+      but the engines study) or mujoco (the optional dependency group `uv sync --group mujoco`;
+      sims.plants.setup_a_mujoco, setup_b_mujoco). The controller, compensator, experimenter, log
+      and analysis are the same on both (docs/engines.md).
+    enum: [pybullet, mujoco]
+    default: pybullet
   control_period_s:
     description: >
       T (s), the sampling interval of the controller (Sec. 5: 1 ms). Bounded to [0.1 ms, 10 ms]
@@ -689,6 +697,23 @@ properties:
             type: array
             minItems: 1
             items: {type: number}
+  engines:
+    description: >
+      The engines study (sims.engine_study, docs/engines.md): the reference configuration on each
+      physics engine with each of these session seeds.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      seeds:
+        description: >
+          Session seeds, each one configuration on each engine; a seed pairs the engines' sessions (the
+          same plan and sensor noise). At least 2 (a paired test needs two replicates).
+        type: array
+        items: {type: integer, minimum: 0}
+        minItems: 2
+        uniqueItems: true
+        default: [0, 1, 2, 3]
   panel:
     description: >
       The panel of simulated experimenters and devices (sims.panel, analysis.panel;

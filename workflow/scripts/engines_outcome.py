@@ -1,0 +1,22 @@
+"""Snakemake script of rule engines_outcome."""
+
+import json
+
+import pandas as pd
+
+from analysis.engines import outcome, session_means
+from sims.files import start_job, write_text
+
+start_job(snakemake.log[0])
+inputs = snakemake.input
+sessions = pd.concat(
+    [
+        session_means(pd.read_csv(inputs[f"{setup}_{kind}"]), experiment)
+        for setup in "AB"
+        for kind, experiment in (("peaks", "sec5"), ("sec6_metrics", "sec6"))
+    ],
+    ignore_index=True,
+)
+claims = pd.read_csv(inputs.claims, keep_default_na=False)
+result = outcome(snakemake.wildcards.engine, int(snakemake.wildcards.seed), claims, sessions)
+write_text(snakemake.output[0], json.dumps(result, indent=1, sort_keys=True) + "\n")
