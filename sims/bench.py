@@ -190,6 +190,8 @@ TARGETS = {
     "loop / bare stepSimulation, B": "",
     "  the plant's substep loop alone, A": "(floor)",
     "  the plant's substep loop alone, B": "(floor)",
+    "one Setup A Sec. 5 session on MuJoCo": "",
+    "one Setup B Sec. 5 session on MuJoCo": "",
     "reading one Setup B log into frames": "≤ 0.6 s",
     "peak RSS of a Setup B session": "≤ 600 MB",
 }
@@ -204,6 +206,8 @@ def bench_all(quick: bool = False) -> None:
     import tempfile
     from pathlib import Path
 
+    from sims.plants.mujoco_engine import available as mujoco_available
+
     root = Path(__file__).resolve().parents[1]
     rows = {"peak RSS of a Setup B session": f"{_peak_rss_mb('B'):.0f} MB"}
     for setup in ("A", "B"):
@@ -214,6 +218,9 @@ def bench_all(quick: bool = False) -> None:
         rows[f"  the plant's substep loop alone, {setup}"] = f"{m['plant_s']:.2f} s"
         if setup == "B":
             rows["reading one Setup B log into frames"] = f"{m['read_s']:.2f} s"
+        if mujoco_available():
+            on_mujoco = measure_setup(setup, engine="mujoco")["loop_s"]
+            rows[f"one Setup {setup} Sec. 5 session on MuJoCo"] = f"{on_mujoco:.2f} s"
     if not quick:
         # the targets first: --configfile and -q take every word after them
         snakemake = [sys.executable, "-m", "snakemake"]

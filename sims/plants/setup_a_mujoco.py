@@ -24,16 +24,8 @@ END_EFFECTOR_DOF = 1
 
 
 class SetupAMuJoCo(SetupA):
-    """Setup A in its own MuJoCo model and data (:class:`sims.plants.setup_a.SetupA`'s
-    interface).
-
-    Parameters
-    ----------
-    params
-        The plant's physical parameters.
-    extra_end_effector_mass_kg
-        Mass rigidly attached to the end-effector, e.g. the experimenter's hand.
-    """
+    """Setup A in its own MuJoCo model and data: :class:`sims.plants.setup_a.SetupA`'s
+    interface and parameters."""
 
     engine = "mujoco"
 

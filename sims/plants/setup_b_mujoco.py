@@ -27,16 +27,8 @@ ROTOR_DOFS = (3, 4, 5)
 
 
 class SetupBMuJoCo(SetupB):
-    """Setup B in its own MuJoCo model and data (:class:`sims.plants.setup_b.SetupB`'s
-    interface).
-
-    Parameters
-    ----------
-    params
-        The plant's physical parameters.
-    extra_grip_mass_kg
-        Mass rigidly attached to the grip, e.g. the experimenter's hand.
-    """
+    """Setup B in its own MuJoCo model and data: :class:`sims.plants.setup_b.SetupB`'s
+    interface and parameters."""
 
     engine = "mujoco"
 
