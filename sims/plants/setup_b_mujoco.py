@@ -8,7 +8,8 @@ centre of mass (Bullet's plant applies it at the grip's position at the period's
 by the grip's motion within a period, a few µm). What is not the engine's — the load shares, the
 spring's segments, the ground truth, the accessors — is :class:`sims.plants.setup_b.SetupB`'s own
 code, inherited: the state is kept in the same per-joint layout (angle, velocity, -, the friction
-row's torque on the links).
+row's torque on the links). ``solver_inner_iterations`` is Bullet's solver setting and is not read
+here (MuJoCo's are :mod:`sims.plants.mujoco_engine`'s).
 """
 
 from __future__ import annotations
