@@ -58,7 +58,7 @@ from sims.files import (
     remove_stale_temporaries,
     stop_workflow_cleanly_on_signals,
 )
-from sims.studies import check_workflow_config
+from sims.studies import check_outcomes, check_workflow_config
 
 min_version("9.0")
 
@@ -68,10 +68,13 @@ configfile: "workflow/config/default.yaml"
 
 # A bad config is refused here, before any job, in one line naming the key (sims.config), and so
 # is a panel whose ranges are bad or whose members the simulation cannot run (sims.panel), a
-# results_dir that cannot be written and an interpreter path that Snakemake cannot run (sims.files).
+# results_dir outside the project or that cannot be written, an interpreter path that Snakemake
+# cannot run (sims.files), and a damaged committed outcome (sims.studies: before any job, as
+# Snakemake deletes a failed job's outputs, the committed tables among them).
 try:
     check_workflow_config(config)
     check_workflow_paths(config.get("results_dir", "results"))
+    check_outcomes(config)
 except UserError as error:
     print(f"error: {error}", file=sys.stderr)
     sys.exit(2)
@@ -83,7 +86,8 @@ report: "workflow/report/workflow.rst"
 
 onstart:
     # What a process killed outright (kill -9) left half-written: never taken for a result, and
-    # removed here, under the workflow's lock, rather than only when that output is next written.
+    # removed here rather than only when that output is next written; a temporary that a live
+    # writer holds (a second run in this clone) is left to it (sims.files).
     for stale in remove_stale_temporaries(config.get("results_dir", "results")):
         print(f"removed the stale temporary {stale}", file=sys.stderr)
     # SIGTERM and Ctrl-C end the run without the deadlock of Snakemake 9.27.1's own handler.
@@ -105,6 +109,7 @@ include: "workflow/rules/engines.smk"
 
 
 PAPER = [
+    reference_sessions(),
     tables("A"),
     tables("B"),
     R("tables/identified_vs_true.csv"),

@@ -14,7 +14,6 @@ experiment, case and direction, its session's mean peak force. The tables join t
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping, Sequence
 
 import pandas as pd
@@ -56,12 +55,10 @@ def outcome(engine: str, seed: int, claims: pd.DataFrame, sessions: pd.DataFrame
 
 
 def read_outcomes(paths: Sequence[str]) -> list[dict]:
-    """The outcomes in these JSON files."""
-    out = []
-    for path in paths:
-        with open(path, encoding="utf-8") as f:
-            out.append(json.load(f))
-    return out
+    """The outcomes in these JSON files; a damaged one named (sims.studies.read_outcome)."""
+    from sims.studies import read_outcome
+
+    return [read_outcome(path) for path in paths]
 
 
 def _engines(outcomes: Sequence[Mapping]) -> list[str]:

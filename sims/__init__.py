@@ -26,7 +26,8 @@ Layout (one room per job):
 (``write_csv``, ``write_text``, ``atomic_path``, ``start_job``), ``sims.compensator`` (the
 algorithms), ``sims.identify.laws_from_json``, ``sims.params.true_friction_laws`` and
 ``true_static_levels`` and ``plant_params``, ``sims.experiment.run``, ``sims.config.load``,
-``sims.regime.RegimeError``, and the sweeps of ``sims.guidelines`` (``SWEEPS``, ``batch_points``,
+``sims.regime.RegimeError``, ``sims.studies.read_outcome`` (a committed outcome, checked), and
+the sweeps of ``sims.guidelines`` (``SWEEPS``, ``batch_points``,
 ``point_config``). sims never imports analysis.
 """
 
@@ -41,4 +42,5 @@ PUBLIC_FOR_ANALYSIS = {
     "sims.config": {"load"},
     "sims.guidelines": {"SWEEPS", "batch_points", "point_config"},
     "sims.regime": {"RegimeError"},
+    "sims.studies": {"read_outcome"},
 }

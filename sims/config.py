@@ -85,12 +85,22 @@ def _session_checks(config: Mapping) -> None:
         )
     n_cycles, n_moves = config["experiment"]["n_cycles"], sec6.get("n_movements", 10)
     period = config["control_period_s"]
-    longest = max(hand["lead_in_s"] + 4 * n_cycles * beat_s, n_moves * period_s)
+    sec5_s, sec6_s = hand["lead_in_s"] + 4 * n_cycles * beat_s, n_moves * period_s
+    longest = max(sec5_s, sec6_s)
     if longest / period > MAX_TICKS:
+        # the counts are bounded by the schema, so the key to name is the period when it is
+        # finer than the paper's T = 1 ms, else what sets the longest session's pace
+        if period < 1e-3:
+            key, value = "control_period_s", period
+        elif sec5_s >= sec6_s:
+            key, value = "hand.metronome_hz", hand["metronome_hz"]
+        else:
+            key, value = "sec6.movement_period_s", period_s
         raise ConfigError(
-            f"config key control_period_s: {period} is not allowed with these sessions: the "
-            f"longest lasts {longest:.0f} s, {longest / period:.3g} ticks, more than {MAX_TICKS:g} "
-            "(memory); raise control_period_s or lower experiment.n_cycles / sec6.n_movements"
+            f"config key {key}: {value:g} is not allowed with these sessions: the longest lasts "
+            f"{longest:.3g} s, {longest / period:.3g} ticks of control_period_s {period:g} s, more "
+            f"than {MAX_TICKS:g} (memory); shorten it (experiment.n_cycles, hand.metronome_hz, "
+            "sec6.n_movements, sec6.movement_period_s) or raise control_period_s"
         )
 
 
@@ -166,9 +176,36 @@ def coerce_cli_values(config: dict) -> dict:
 
 
 @functools.cache
-def _validator() -> jsonschema.Draft202012Validator:
-    """The schema's validator, read once a process."""
-    return jsonschema.Draft202012Validator(_load_yaml(SCHEMA))
+def _validator() -> jsonschema.protocols.Validator:
+    """The schema's validator, read once a process. Its ``integer`` is a Python ``int``: JSON
+    Schema counts 3.0 as an integer, which ``range`` and list indices do not
+    (:func:`coerce_integers` turns such floats into ints first)."""
+    base = jsonschema.Draft202012Validator
+    checker = base.TYPE_CHECKER.redefine(
+        "integer", lambda _, x: isinstance(x, int) and not isinstance(x, bool)
+    )
+    return jsonschema.validators.extend(base, type_checker=checker)(_load_yaml(SCHEMA))
+
+
+def coerce_integers(config: dict) -> dict:
+    """In place, a float with no fractional part where the schema asks for an integer (YAML
+    reads ``3.0`` as a float, ``--set`` reads ``1e1`` as one) as that integer, exactly; any other
+    value is left for :func:`validate` to refuse."""
+    for e in list(_validator().iter_errors(config)):
+        value = e.instance
+        if not (
+            e.validator == "type"
+            and e.validator_value == "integer"
+            and isinstance(value, float)
+            and value.is_integer()
+        ):
+            continue
+        *parents, last = e.absolute_path
+        node = config
+        for key in parents:
+            node = node[key]
+        node[last] = int(value)
+    return config
 
 
 #: The schema's patterns said in words, for the message that refuses a value.
@@ -217,7 +254,7 @@ def validate(config: Mapping, workflow: bool = False) -> None:
 def _parse_value(text: str) -> Any:
     """A ``--set`` value as YAML, with numbers such as ``1e6`` or ``2e+6`` read as floats (YAML
     1.1 reads them as strings, having no dot), also inside lists."""
-    value = yaml.load(text, Loader=_LOADER)
+    value = yaml.load(text, Loader=_LOADER)  # errors: apply_overrides names the key
 
     def number(v: Any) -> Any:
         if isinstance(v, list):
@@ -247,7 +284,14 @@ def apply_overrides(config: dict, overrides: Iterable[str]) -> dict:
             node = node[part]
         if parts[-1] not in node:
             raise ConfigError(f"override {key!r}: no such key (known: {', '.join(node)})")
-        node[parts[-1]] = _parse_value(value)
+        try:
+            node[parts[-1]] = _parse_value(value)
+        except yaml.YAMLError as e:
+            problem = getattr(e, "problem", None) or str(e).splitlines()[0]
+            raise ConfigError(
+                f"override {key!r}: {value!r} is not a YAML value ({problem}); give a number, "
+                "a word, or a list such as [1, 2]"
+            ) from None
     return out
 
 
@@ -256,6 +300,6 @@ def load(path: str | Path | None = None, overrides: Iterable[str] = ()) -> dict:
     config = _load_yaml(Path(path) if path else DEFAULT_CONFIG)
     if not isinstance(config, dict):
         raise ConfigError(f"config file {path} does not hold a mapping")
-    config = apply_overrides(config, overrides)
+    config = coerce_integers(apply_overrides(config, overrides))
     validate(config)
     return config

@@ -1,24 +1,32 @@
 """Writing outputs whole or not at all, and checking output paths before any work.
 
 Every file the package or the workflow writes (MCAP, JSON, CSV, Markdown, PNG, PDF) goes through
-:func:`atomic_path`: the content is written to a temporary file ``.<name>.<random>.tmp`` beside the
-output and renamed onto it only when complete, so an interrupted run leaves no half-written
-output. A temporary left by a process killed outright (SIGKILL cannot be caught) is removed the
-next time the same output is written, and every one under the results folder when the workflow
-starts (:func:`remove_stale_temporaries`); SIGTERM (what Snakemake and SLURM send) is turned into an
-ordinary exit by :func:`exit_on_sigterm`, so the temporary is removed at once.
+:func:`atomic_path`: the content is written to a temporary file ``.<name>.<16 hex>.tmp`` beside
+the output and renamed onto it only when complete, so an interrupted run leaves no half-written
+output. The writer holds an exclusive ``flock`` on its temporary until the rename, so a sweep of
+temporaries (:func:`remove_stale_temporaries`, at the workflow's start; the next write of the same
+output) removes only those whose writer is gone: a killed process's (SIGKILL cannot be caught),
+never a live one's in a second run beside it. SIGTERM (what Snakemake and SLURM send) is turned
+into an ordinary exit by :func:`exit_on_sigterm`, so the temporary is removed at once. A write
+that fails for want of space (a full disk, a quota, a file-size limit, a read-only file system)
+ends in one :class:`OutputError` naming the output.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
+import fcntl
 import hashlib
 import os
+import re
 import secrets
 import signal
+import stat
 import sys
 import tempfile
 import threading
+import time
 from collections.abc import Iterable, Iterator
 from pathlib import Path
 
@@ -31,6 +39,7 @@ __all__ = [
     "check_workflow_paths",
     "code_digest",
     "exit_on_sigterm",
+    "no_room",
     "remove_stale_temporaries",
     "start_job",
     "stop_workflow_cleanly_on_signals",
@@ -77,7 +86,9 @@ def _check_writable_folder(folder: Path, what: str, text: str) -> None:
         ) from None
 
 
-def check_workflow_paths(results_dir: str, python: str | None = None) -> None:
+def check_workflow_paths(
+    results_dir: str, python: str | None = None, project: str | os.PathLike | None = None
+) -> None:
     """What the workflow checks of its paths before any job; :class:`OutputError` otherwise.
 
     - The Python interpreter's path (default ``sys.executable``) has no whitespace: Snakemake
@@ -85,6 +96,9 @@ def check_workflow_paths(results_dir: str, python: str | None = None) -> None:
       interpreter unquoted (snakemake/script/__init__.py), so a clone whose ``.venv`` sits under
       a path with a space fails every job with exit 127. (The working directory and the script
       paths may hold spaces and any Unicode: they are quoted.)
+    - ``results_dir``, with every link resolved, lies inside the ``project`` (default: the working
+      directory, the clone) and is not the project itself: the workflow writes there and sweeps
+      temporaries there, and must never touch a file of the user's outside it.
     - ``results_dir`` can be written (a read-only file system, a file in the way), found here
       rather than by the first job.
     """
@@ -95,26 +109,105 @@ def check_workflow_paths(results_dir: str, python: str | None = None) -> None:
             "script jobs cannot run (they start it unquoted in a shell, exit 127): clone into a "
             "path without spaces, or put the environment elsewhere (UV_PROJECT_ENVIRONMENT)"
         )
+    home = Path(project if project is not None else os.getcwd()).resolve()
+    where = (home / results_dir).resolve()
+    if where == home or home not in where.parents:
+        link = next((p for p in _lexical_parents(home, results_dir) if p.is_symlink()), None)
+        why = f" ({link.relative_to(home)} is a link to {os.readlink(link)})" if link else ""
+        raise OutputError(
+            f"config key results_dir = {results_dir!r} is not allowed: it resolves to {where}"
+            f"{why}, which is not a folder inside the project {home}; the workflow writes and "
+            "removes files only below its own results folder"
+        )
     _check_writable_folder(Path(results_dir), "config key results_dir", results_dir)
 
 
+def _lexical_parents(home: Path, relative: str) -> list[Path]:
+    """``home / relative`` and its parents up to ``home``, links not resolved."""
+    path, out = home, []
+    for part in Path(relative).parts:
+        path = path / part
+        out.append(path)
+    return out
+
+
+#: The name of an :func:`atomic_path` temporary: ``.<output name>.<16 hex digits>.tmp``.
+_TEMPORARY = re.compile(r"\..+\.[0-9a-f]{16}\.tmp")
+#: The workflow's sweep leaves a temporary younger than this (s): its writer may be between
+#: creating it and locking it (chosen: far above that window's microseconds, at no cost: a stale
+#: one left now goes at the next sweep or the next write of its output).
+FRESH_S = 10.0
+
+
+def _is_stale(path: Path, fresh_s: float = 0.0) -> bool:
+    """True if ``path`` is an :func:`atomic_path` temporary that no live process is writing:
+    a regular file (not a link) of that name, older than ``fresh_s``, whose lock can be taken."""
+    if not _TEMPORARY.fullmatch(path.name):
+        return False
+    try:
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK)
+    except OSError:
+        return False
+    try:
+        info = os.fstat(fd)
+        if not stat.S_ISREG(info.st_mode) or time.time() - info.st_mtime < fresh_s:
+            return False
+        try:
+            fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            return False  # a live writer holds it
+        return True  # the lock goes with the descriptor; the writer that could retake it is gone
+    finally:
+        os.close(fd)
+
+
 def _remove_stale(path: Path) -> None:
-    for stale in path.parent.glob(f".{path.name}.*.tmp"):
-        with contextlib.suppress(OSError):
-            stale.unlink()
+    for stale in path.parent.glob(f".{_glob_escape(path.name)}.*.tmp"):
+        if _is_stale(stale):
+            with contextlib.suppress(OSError):
+                stale.unlink()
+
+
+def _glob_escape(name: str) -> str:
+    """``name`` with glob's special characters taken literally."""
+    return re.sub(r"([*?[])", r"[\1]", name)
 
 
 def remove_stale_temporaries(root: str | os.PathLike) -> list[Path]:
-    """Remove every temporary of :func:`atomic_path` (``.<name>.<random>.tmp``) below ``root``:
-    what processes killed outright left. Call it only where no other writer can be running (the
-    workflow does at its start, under its lock). Returns the paths removed."""
+    """Remove the temporaries of :func:`atomic_path` below ``root`` that no live writer holds:
+    what processes killed outright left. Safe beside other runs (their temporaries are locked);
+    follows no link out of ``root`` and removes no file of another name. Returns the paths
+    removed."""
     removed = []
-    for stale in Path(root).rglob(".*.tmp"):
-        if stale.is_file():
-            with contextlib.suppress(OSError):
-                stale.unlink()
-                removed.append(stale)
+    for folder, _, files in os.walk(root):  # os.walk follows no link to a folder
+        for name in files:
+            stale = Path(folder) / name
+            if _is_stale(stale, FRESH_S):
+                with contextlib.suppress(OSError):
+                    stale.unlink()
+                    removed.append(stale)
     return removed
+
+
+#: The errors of a write that failed for want of room, not for a bug: one line, not a traceback.
+_NO_ROOM = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EROFS}
+
+
+def no_room(path: str | os.PathLike, error: OSError | str) -> OutputError:
+    """The one-line error of a write to ``path`` that failed for want of room."""
+    reason = error if isinstance(error, str) else (error.strerror or str(error))
+    return OutputError(f"cannot write {os.fspath(path)}: {reason}; nothing was written there")
+
+
+@contextlib.contextmanager
+def _no_room_in_one_line(path: Path) -> Iterator[None]:
+    """An ``OSError`` of :data:`_NO_ROOM` inside the block as :func:`no_room`'s one line."""
+    try:
+        yield
+    except OSError as e:
+        if e.errno in _NO_ROOM:
+            raise no_room(path, e) from None
+        raise
 
 
 @contextlib.contextmanager
@@ -123,31 +216,39 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
 
     The folder is created if needed; stale temporaries of the same output are removed first; on
     any exception (KeyboardInterrupt and SystemExit included) the temporary is removed and
-    ``path`` is left as it was. The file gets the usual permissions (umask), not mkstemp's 0600.
+    ``path`` is left as it was; a write that fails for want of room raises :class:`OutputError`
+    naming ``path``. The file gets the usual permissions (umask), not mkstemp's 0600.
     """
     path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    _remove_stale(path)
-    # the name is known before the file exists and the file made inside the try, so that a
-    # SIGTERM handled the moment it exists (its handler runs between bytecodes, in any thread's
-    # turn) still removes it (tempfile.mkstemp's name came back too late: seen under load)
-    while True:
-        tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+    with _no_room_in_one_line(path):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        _remove_stale(path)
+        # the name is known before the file exists and the file made inside the try, so that a
+        # SIGTERM handled the moment it exists (its handler runs between bytecodes, in any
+        # thread's turn) still removes it; the lock, held until the rename, tells a sweep that
+        # its writer is alive
+        fd = -1
+        while True:
+            tmp = path.parent / f".{path.name}.{secrets.token_hex(8)}.tmp"
+            try:
+                fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)  # umask applies
+                fcntl.flock(fd, fcntl.LOCK_EX)
+            except FileExistsError:
+                continue  # another writer's: a new name
+            except BaseException:
+                if fd >= 0:
+                    os.close(fd)
+                tmp.unlink(missing_ok=True)
+                raise
+            break
         try:
-            fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)  # umask applies
-        except FileExistsError:
-            continue  # another writer's: a new name
+            yield tmp
+            os.replace(tmp, path)
         except BaseException:
             tmp.unlink(missing_ok=True)
             raise
-        break
-    try:
-        os.close(fd)
-        yield tmp
-        os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
-        raise
+        finally:
+            os.close(fd)
 
 
 def exit_on_sigterm() -> None:
@@ -193,11 +294,14 @@ def start_job(log_path: str | os.PathLike) -> None:
     default = sys.excepthook
 
     def hook(kind, value, tb):
-        if isinstance(value, UserError):
-            print(f"error: {value}", file=sys.stderr)
-            sys.stderr.flush()
-        else:
-            default(kind, value, tb)
+        try:
+            if isinstance(value, UserError):
+                print(f"error: {value}", file=sys.stderr)
+                sys.stderr.flush()
+            else:
+                default(kind, value, tb)
+        except OSError:  # the log itself cannot be written (a full disk): the exit status says it
+            pass
 
     sys.excepthook = hook
 

@@ -287,7 +287,34 @@ def laws_from_json(path: str | os.PathLike) -> tuple[FrictionLaw, ...]:
             raise _friction_error(
                 path, f"joints[{i}]: Φ has values that are not finite or beyond {FORCE_LIMIT:g}"
             )
+        wrong = _pushes_along(laws[-1])
+        if wrong:
+            raise _friction_error(path, f"joints[{i}]: {wrong}")
     return tuple(laws)
+
+
+def _pushes_along(law: FrictionLaw) -> str | None:
+    """Why ``law`` is not a friction (None if it is): eq. (1)'s force must oppose the motion at
+    every tabulated speed (F_p + Φ(v) ≥ 0 for v > 0, −F_n + Φ(v) ≤ 0 for v < 0), and Φ cannot
+    push along it at every speed of a branch (Φ(v)·v < 0 throughout: a negative viscous
+    friction; a Stribeck dip lowers Φ only at the slow end). A sign-flipped Φ is the usual way
+    to get there."""
+    for sign, name in ((1, "positive"), (-1, "negative")):
+        level = law.positive if sign > 0 else law.negative
+        pairs = [
+            (v, f) for v, f in zip(law.phi.velocity, law.phi.force, strict=True) if v * sign > 0
+        ]
+        if any(sign * f + level < 0 for _, f in pairs):
+            return (
+                f"the kinetic friction F + Φ(v) changes sign on the {name} branch (it must oppose "
+                "the motion); is Φ's sign flipped?"
+            )
+        if pairs and all(f * sign < 0 for _, f in pairs):
+            return (
+                f"Φ pushes along the motion at every speed of the {name} branch (Φ(v)·v < 0); "
+                "is its sign flipped?"
+            )
+    return None
 
 
 def identify_setup(setup: str, config: Mapping) -> tuple[tuple[FrictionLaw, ...], pd.DataFrame]:

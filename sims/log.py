@@ -30,7 +30,9 @@ from __future__ import annotations
 
 import contextlib
 import json
+import logging
 import os
+import re
 from collections.abc import Iterator, Mapping
 from pathlib import Path
 from typing import TYPE_CHECKING
@@ -39,8 +41,13 @@ import numpy as np
 from google.protobuf import descriptor_pb2, descriptor_pool, message_factory
 
 from sims.errors import UserError
-from sims.files import atomic_path
-from sims.mcap_index import chunk_records, fixed_size_payloads, message_indexes
+from sims.files import atomic_path, no_room
+from sims.mcap_index import (
+    check_data_section,
+    chunk_records,
+    fixed_size_payloads,
+    message_indexes,
+)
 
 if TYPE_CHECKING:  # pandas is imported where frames are made: a simulation never needs it
     import pandas as pd
@@ -155,7 +162,7 @@ def write_log(
     from foxglove.mcap import MCAPCompression, MCAPWriteOptions
 
     fds = file_descriptor_set()
-    with atomic_path(path) as tmp:
+    with atomic_path(path) as tmp, _writer_errors() as failed:
         ctx = foxglove.Context()
         options = MCAPWriteOptions(compression=MCAPCompression.Zstd, compression_threads=0)
         writer = foxglove.open_mcap(tmp, allow_overwrite=True, context=ctx, writer_options=options)
@@ -180,8 +187,51 @@ def write_log(
             for i, t in enumerate(log_ns):
                 for log, data in pairs:
                     log(data[i], log_time=t)
+                if failed:
+                    raise no_room(path, _os_reason(failed[0]))
         finally:
-            writer.close()
+            try:
+                writer.close()
+            except RuntimeError as e:  # the writer's last flush; the first error names the cause
+                if not failed:
+                    raise no_room(path, _os_reason(str(e))) from None
+        if failed:
+            raise no_room(path, _os_reason(failed[0]))
+
+
+def _os_reason(message: str) -> str:
+    """The operating system's words in the Foxglove writer's error (its Rust ``Debug`` text)."""
+    found = re.search(r'message: "([^"]+)"', message)
+    return found.group(1) if found else message
+
+
+#: Where the Foxglove SDK reports a message its sink could not write (its Rust target
+#: ``foxglove::log_sink_set``, through Python's ``logging``), and how the report begins.
+_SINK_LOGGER, _SINK_FAILED = "foxglove.log_sink_set", "error logging message"
+
+
+@contextlib.contextmanager
+def _writer_errors() -> Iterator[list[str]]:
+    """The messages the Foxglove SDK's writer could not write, collected instead of printed.
+
+    Its writer does not raise when a write fails (a full disk): it logs a warning a message
+    (half a million lines for a session) and fails only at ``close``. Collected here, so that
+    :func:`write_log` stops at the first one; the SDK's other reports pass as before."""
+    failed: list[str] = []
+
+    def collect(record: logging.LogRecord) -> bool:
+        message = record.getMessage()
+        if message.startswith(_SINK_FAILED):
+            failed.append(message)
+            return False
+        return True
+
+    logger = logging.getLogger(_SINK_LOGGER)
+    logger.addFilter(collect)
+    try:
+        yield failed
+    finally:
+        logger.removeFilter(collect)
 
 
 def to_frame(time_s: np.ndarray, columns: Mapping[str, np.ndarray]) -> pd.DataFrame:
@@ -279,6 +329,7 @@ def _read_log(
     config: dict = {}
     parts: dict[int, tuple[list, list]] = {}
     with open(path, "rb") as f:
+        check_data_section(f)
         summary = make_reader(f).get_summary()
         if summary is None or not summary.chunk_indexes:
             raise ValueError("no summary section (truncated, or not written by this package)")

@@ -5,23 +5,69 @@ million). This package's logs have, per topic, messages of one fixed size (:mod:
 carry the MCAP summary (chunk indexes) and each chunk's message indexes, so a topic's messages can
 be cut from each decompressed chunk at the offsets its message index lists, as one array: the
 records' framing is checked, every chunk's CRC validated (``zlib.crc32``), and anything unexpected
-raises ``ValueError`` (the caller names the file). Layout of the records: the MCAP specification,
+raises ``ValueError`` (the caller names the file). The data section's CRC (the Data End record's)
+is checked over the whole file first (:func:`check_data_section`), so that damage in a chunk a
+reader does not decompress is found too. Layout of the records: the MCAP specification,
 https://mcap.dev/spec (Chunk, MessageIndex and Message records).
 """
 
 from __future__ import annotations
 
+import os
+import struct
 import zlib
 from typing import BinaryIO
 
 import numpy as np
 
-__all__ = ["MESSAGE_HEADER_BYTES", "chunk_records", "fixed_size_payloads", "message_indexes"]
+__all__ = [
+    "MESSAGE_HEADER_BYTES",
+    "check_data_section",
+    "chunk_records",
+    "fixed_size_payloads",
+    "message_indexes",
+]
 
 #: A Message record before its data: opcode (1), record length (8), channel id (2), sequence (4),
 #: log time (8), publish time (8).
 MESSAGE_HEADER_BYTES = 31
-_CHUNK, _MESSAGE_INDEX, _MESSAGE = 0x06, 0x07, 0x05
+_CHUNK, _MESSAGE_INDEX, _MESSAGE, _FOOTER, _DATA_END = 0x06, 0x07, 0x05, 0x02, 0x0F
+#: The Footer record (opcode, length 20, summary start, summary offset start, summary CRC) and the
+#: magic after it; the Data End record (opcode, length 4, data section CRC).
+_FOOTER_BYTES, _MAGIC_BYTES, _DATA_END_BYTES = 29, 8, 13
+
+
+def check_data_section(f: BinaryIO) -> None:
+    """Check the CRC of the data section (every byte from the file's start to its Data End
+    record) against the one that record holds; ``ValueError`` if it differs or the framing is
+    not there. A CRC of 0 (not written) is not checked."""
+    f.seek(0, os.SEEK_END)
+    size = f.tell()
+    if size < _MAGIC_BYTES * 2 + _FOOTER_BYTES + _DATA_END_BYTES:
+        raise ValueError("too short for an MCAP file")
+    f.seek(size - _MAGIC_BYTES - _FOOTER_BYTES)
+    opcode, length, summary_start, _, _ = struct.unpack("<BQQQI", f.read(_FOOTER_BYTES))
+    if opcode != _FOOTER or length != 20 or summary_start > size:
+        raise ValueError("no footer record at the end (truncated?)")
+    end = (summary_start or size - _MAGIC_BYTES - _FOOTER_BYTES) - _DATA_END_BYTES
+    f.seek(end)
+    opcode, length, expected = struct.unpack("<BQI", f.read(_DATA_END_BYTES))
+    if opcode != _DATA_END or length != 4:
+        raise ValueError("no data end record before the summary")
+    f.seek(0)
+    if expected == 0:
+        return
+    crc, left = 0, end
+    while left:
+        block = f.read(min(left, 1 << 22))
+        if not block:
+            raise ValueError("the data section ends early")
+        crc, left = zlib.crc32(block, crc), left - len(block)
+    f.seek(0)
+    if crc != expected:
+        raise ValueError("the data section's CRC does not match: bytes in it were changed")
+
+
 _ENTRY = np.dtype([("log_time", "<u8"), ("offset", "<u8")])
 
 

@@ -16,6 +16,11 @@ c h / m < 2. We require, with a margin of 2 on each stability bound (chosen):
 
 The defaults sit at ω h = 0.33 (belt and drives) and 0.03 (hand).
 
+And the experimenter's visual-correction loop must be stable with Setup A's moving mass m (end
+effector, reflected rotor and hand: :mod:`sims.hand`, K_v < B_h K_h / m), so that a mass far
+from the device's is named up front instead of ending in forces without bound (the defaults keep
+B_h K_h / (m K_v) ≥ 5, the panel ≥ 2). Setup B's moving inertia needs the arm model: not checked.
+
 **After a session** (:func:`check_session`): a session that ran to its end can still have left the
 physical regime (a force or friction level off by orders of magnitude, an unstable loop). It is
 refused where any logged value is not finite, where a velocity reached PyBullet's cap on joint
@@ -101,6 +106,17 @@ def check_config(config: Mapping) -> None:
             "physics step",
         )
     hand = config["hand"]
+    moving_kg = motor_kg + end_kg
+    bound = hand["damping_n_s_per_m"] * hand["stiffness_n_per_m"] / moving_kg
+    if not hand["correction_gain_n_per_m_s"] < bound:
+        raise RegimeError(
+            f"config key setup_a.plant.end_effector_mass_kg: {a['end_effector_mass_kg']:g} kg is "
+            f"not allowed with this hand: Setup A's moving mass, {moving_kg:.4g} kg with the "
+            f"reflected rotor ({motor_kg:.3g} kg) and the hand, makes the experimenter's "
+            f"correction loop unstable (hand.correction_gain_n_per_m_s "
+            f"{hand['correction_gain_n_per_m_s']:g} must stay below B_h K_h / m = {bound:.3g}; "
+            "sims/hand.py): lower the mass or the gain"
+        )
     holds = [("hand", hand["stiffness_n_per_m"], hand["damping_n_s_per_m"])]
     if "hold" in config.get("sec6", {}):
         hold = config["sec6"]["hold"]

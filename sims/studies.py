@@ -37,12 +37,17 @@ from collections.abc import Mapping
 
 from sims.engine_study import alias, engine_config, engine_ids
 from sims.engine_study import id_pattern as engine_id_pattern
+from sims.errors import UserError
 from sims.panel import draw_members, member_config
 from sims.realism import VARIANTS, variant_config
 
 __all__ = [
     "ALIASES",
+    "OUTCOME_KEYS",
     "STUDIES",
+    "OutcomeError",
+    "check_csv",
+    "check_outcomes",
     "check_workflow_config",
     "configuration",
     "configurations",
@@ -52,6 +57,7 @@ __all__ = [
     "id_pattern",
     "outcome_path",
     "panel_ids",
+    "read_outcome",
     "realism_ids",
     "sample",
     "study_ids",
@@ -67,7 +73,8 @@ ALIASES = ("panel/m00", "realism/all")
 def check_workflow_config(config: dict) -> None:
     """Every check the workflow makes of its config before any job, in the Snakefile's order:
     the schema and the keys' relations (:func:`sims.config.validate`, after reading the numbers
-    Snakemake's ``--config`` passes as strings), the panel's ranges and members
+    Snakemake's ``--config`` passes as strings, and integral floats where integers are asked
+    for as those integers), the panel's ranges and members
     (:func:`sims.panel.check_panel`) and the guidelines (:func:`sims.guidelines.check_guidelines`).
 
     Raises
@@ -75,11 +82,11 @@ def check_workflow_config(config: dict) -> None:
     sims.config.ConfigError
         Naming the key, the value and what is allowed.
     """
-    from sims.config import coerce_cli_values, validate
+    from sims.config import coerce_cli_values, coerce_integers, validate
     from sims.guidelines import check_guidelines
     from sims.panel import check_panel
 
-    validate(coerce_cli_values(config), workflow=True)
+    validate(coerce_integers(coerce_cli_values(config)), workflow=True)
     check_panel(config)
     check_guidelines(config)
 
@@ -164,6 +171,82 @@ def guideline_ids(config: Mapping) -> list[str]:
     from sims.guidelines import batch_ids
 
     return [f"guidelines/m{m}/{setup}_{sweep}" for m, setup, sweep in batch_ids(config)]
+
+
+#: The keys a committed JSON outcome has, by study (sims.panel.outcome_from_tables,
+#: analysis.engines.outcome).
+OUTCOME_KEYS = {
+    "panel": ("member", "status", "lost", "verdicts", "quantities"),
+    "engines": ("engine", "seed", "verdicts", "sessions"),
+}
+
+
+class OutcomeError(UserError):
+    """A committed outcome that cannot be read; the message names the file and the way out."""
+
+    def __init__(self, path: str, reason: str) -> None:
+        super().__init__(
+            f"committed outcome {path}: {reason}; restore it (git checkout -- {path}) or delete "
+            "it, and the workflow makes it anew"
+        )
+
+
+def read_outcome(path: str) -> dict:
+    """A committed JSON outcome (a panel member's, an engines configuration's), its keys
+    checked; :class:`OutcomeError` naming the file if it is damaged."""
+    from pathlib import PurePath
+
+    parts = PurePath(path).parts  # <panel>/m05/outcome.json, <engines>/mujoco/s1/outcome.json
+    study = next((s for s, up in (("panel", 3), ("engines", 4)) if parts[-up:][0] == s), None)
+    try:
+        with open(path, encoding="utf-8") as f:
+            data = json.load(f)
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise OutcomeError(path, f"is not readable JSON ({e})") from None
+    if not isinstance(data, dict):
+        raise OutcomeError(path, "does not hold a JSON object")
+    missing = [k for k in OUTCOME_KEYS.get(study, ()) if k not in data]
+    if missing:
+        raise OutcomeError(path, f"lacks the key(s) {', '.join(missing)}")
+    return data
+
+
+def check_csv(path: str) -> None:
+    """:class:`OutcomeError` naming a committed CSV outcome that is damaged: not UTF-8 text, no
+    header, or a row whose number of fields is not the header's (a file cut mid-row)."""
+    import csv
+
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            rows = csv.reader(f)
+            header = next(rows, None)
+            if not header:
+                raise OutcomeError(path, "is empty or has no header")
+            for number, row in enumerate(rows, start=2):
+                if len(row) != len(header):
+                    raise OutcomeError(
+                        path, f"line {number} has {len(row)} fields, the header {len(header)}"
+                    )
+    except (OSError, UnicodeDecodeError, csv.Error) as e:
+        raise OutcomeError(path, f"is not readable CSV ({e})") from None
+
+
+def check_outcomes(config: Mapping) -> None:
+    """Check every committed study outcome under the config's results_dir before any job, so
+    that a damaged one is named in one line (:class:`OutcomeError`) instead of failing a table
+    job, whose outputs (committed tables) Snakemake would delete. Missing ones are fine: the
+    workflow makes them."""
+    from pathlib import Path
+
+    root = config.get("results_dir", "results")
+    for config_id in study_ids(config):
+        path = f"{root}/{outcome_path(config_id)}"
+        if not Path(path).is_file():
+            continue
+        if path.endswith(".json"):
+            read_outcome(path)
+        else:
+            check_csv(path)
 
 
 def study_ids(config: Mapping) -> list[str]:

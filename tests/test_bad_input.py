@@ -110,6 +110,14 @@ CLI_CASES = [
     ("rate-w-above-1", _set("setup_a.sec6.rate_w=2"), "rate_w"),
     ("corner-out-of-reach", _set("setup_b.experiment.first_corner_m=[2,0,0.3]", setup="B",
                                  case="NC"), "out of the arm's reach"),
+    # issue 44: values of the wrong kind, and diagnoses that named another key
+    ("cycles-fraction", _set("experiment.n_cycles=1.5"), "experiment.n_cycles: 1.5"),
+    ("override-yaml-broken", _set("experiment.n_cycles=[1,"), "'experiment.n_cycles'"),
+    ("override-yaml-tag", _set("experiment.n_cycles=!!python/object/apply:os.system [true]"),
+     "is not a YAML value"),
+    ("mass-huge", _set("setup_a.plant.end_effector_mass_kg=1e300"),
+     "config key setup_a.plant.end_effector_mass_kg"),
+    ("metronome-tiny", _set("hand.metronome_hz=1e-9"), "config key hand.metronome_hz"),
 ]  # fmt: skip
 
 
@@ -184,7 +192,10 @@ FRICTION_CASES = [
     ("phi-unequal", {"joints": [dict(GOOD_JOINT, phi_force=[1.0])]}, "joints[0]"),
     ("phi-not-increasing", {"joints": [dict(GOOD_JOINT, phi_velocity=[1.0, -1.0])]}, "joints[0]"),
     ("wrong-joint-count", {"joints": [GOOD_JOINT, GOOD_JOINT]}, "2 joints; Setup A has 1"),
-]
+    ("phi-flipped", {"joints": [dict(GOOD_JOINT, phi_force=[50.0, -50.0])]}, "sign flipped"),
+    ("phi-flipped-small", {"joints": [dict(GOOD_JOINT, phi_force=[10.0, -10.0])]},
+     "pushes along the motion"),
+]  # fmt: skip
 
 
 @pytest.mark.parametrize(
@@ -298,6 +309,7 @@ def test_the_workflow_refuses_a_bad_config_before_any_job(config, named):
 
 
 def test_an_unwritable_results_dir_is_refused_before_any_job(tmp_path):
+    """(The project taken as the file system's root, so that /proc lies inside it.)"""
     from sims.files import OutputError, check_workflow_paths
 
     (tmp_path / "a-file").write_text("")
@@ -308,10 +320,11 @@ def test_an_unwritable_results_dir_is_refused_before_any_job(tmp_path):
         with pytest.raises(
             OutputError, match=f"config key results_dir = '{re.escape(results_dir)}"
         ):
-            check_workflow_paths(results_dir)
+            check_workflow_paths(results_dir, project="/")
         with pytest.raises(OutputError, match=named):
-            check_workflow_paths(results_dir)
-    check_workflow_paths(os.path.relpath(tmp_path / "new" / "results", Path.cwd()))  # creatable
+            check_workflow_paths(results_dir, project="/")
+    creatable = os.path.relpath(tmp_path / "new" / "results", Path.cwd())
+    check_workflow_paths(creatable, project="/")
 
 
 def test_an_interpreter_path_with_a_space_is_refused_in_one_line(tmp_path):

@@ -15,6 +15,8 @@ from conftest import copy_project, smoke_elsewhere
 
 ROOT = Path(__file__).resolve().parents[1]
 workflow = pytest.mark.workflow
+#: A temporary of sims.files.atomic_path, as a killed writer leaves it.
+STALE = ".seed0.mcap.0123456789abcdef.tmp"
 
 
 @pytest.fixture(scope="module")
@@ -24,10 +26,11 @@ def smoke_work(tmp_path_factory):
     work = tmp_path_factory.mktemp("workflow")
     env = copy_project(work)
     smoke, run = smoke_elsewhere(work)
-    # what a process killed outright would have left: removed when the workflow starts
-    stale = run / "results-smoke" / "runs" / "A" / "sec5" / "NC" / ".seed0.mcap.k9x2.tmp"
+    # what a process killed outright long ago would have left: removed when the workflow starts
+    stale = run / "results-smoke" / "runs" / "A" / "sec5" / "NC" / STALE
     stale.parent.mkdir(parents=True)
     stale.write_bytes(b"half a log")
+    os.utime(stale, (time.time() - 3600, time.time() - 3600))
     for extra in ([], ["guidelines"], ["engines"], ["--report", "results-smoke/report.html"]):
         # a target before --configfile, which takes every word after it
         cmd = [*smoke[:3], *extra, *smoke[3:], "-q", "rules"]
@@ -45,7 +48,7 @@ def smoke(smoke_work):
 
 @workflow
 def test_a_stale_temporary_is_removed_when_the_workflow_starts(smoke):
-    assert not (smoke / "runs" / "A" / "sec5" / "NC" / ".seed0.mcap.k9x2.tmp").exists()
+    assert not (smoke / "runs" / "A" / "sec5" / "NC" / STALE).exists()
     assert (smoke / "runs" / "A" / "sec5" / "NC" / "seed0.mcap").exists()
 
 
@@ -303,6 +306,27 @@ def _edit(path: Path) -> None:
     path.write_text(path.read_text() + "\n# edited by the test\n")
     later = time.time() + 60  # newer than every output, whatever the clock's resolution
     os.utime(path, (later, later))
+
+
+@workflow
+def test_a_damaged_log_is_simulated_again_by_the_next_run(smoke_work):
+    """A reference log cut in half: the run that reads it names it and removes it (its peaks
+    job fails), and the next run of the same target simulates it again, identical, with its
+    tables (before, that run said "Nothing to be done" and left them missing)."""
+    smoke, run, env = smoke_work
+    log = run / "results-smoke" / "runs" / "A" / "sec5" / "PD" / "seed0.mcap"
+    peaks = run / "results-smoke" / "peaks" / "A" / "PD" / "seed0.csv"
+    good_log, good_peaks = log.read_bytes(), peaks.read_bytes()
+    log.write_bytes(good_log[: len(good_log) // 2])
+    cmd = [*smoke[:3], "paper", *smoke[3:], "-q", "rules"]
+    first = subprocess.run(cmd, cwd=run.parent, env=env, capture_output=True, text=True)
+    assert first.returncode == 1, first.stderr[-2000:]
+    job_log = (run / "results-smoke" / "peaks" / "A_seed0.log").read_text()
+    assert "results-smoke/runs/A/sec5/PD/seed0.mcap" in job_log and "damaged" in job_log
+    assert not log.exists() and not peaks.exists()
+    again = subprocess.run(cmd, cwd=run.parent, env=env, capture_output=True, text=True)
+    assert again.returncode == 0, again.stderr[-2000:]
+    assert log.read_bytes() == good_log and peaks.read_bytes() == good_peaks
 
 
 @workflow

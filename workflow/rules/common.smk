@@ -191,6 +191,23 @@ def sec6_tables(wildcards):
     return _per_run(wildcards, "sec6", "sec6")
 
 
+def reference_sessions():
+    """The reference's session logs and per-session tables (peaks, Sec. 6 metrics): part of its
+    targets, so that one removed since (a log found damaged, and the failed job's tables) is made
+    again by the next run. (Snakemake remakes a missing file only for a job that must run; a
+    table made from the log before it was damaged would otherwise stand, its inputs gone.)"""
+    out = []
+    for setup in ("A", "B"):
+        for experiment, folder, cases in (
+            ("sec5", "peaks", config["cases"]),
+            ("sec6", "sec6", config["sec6_cases"]),
+        ):
+            out += runs(setup, None, experiment)
+            out += expand(R(f"{folder}/{setup}/{{case}}/seed{{seed}}.csv"), case=cases,
+                          seed=config["seeds"])
+    return out
+
+
 def all_logs(wildcards):
     """Every session log of a study's configuration (its claims read which were lost); none for
     the reference, whose sessions cannot be lost."""

@@ -1,16 +1,14 @@
 """Snakemake script of rule panel_table."""
 
-import json
-from pathlib import Path
-
 from analysis.dependence import deciding, dependence, written
 from analysis.panel import correlations, members_table, panel_claims, read_outcomes
 from analysis.power import panel_power
 from sims.files import start_job, write_csv
 from sims.panel import PARAMETERS, members_frame
+from sims.studies import read_outcome
 
 start_job(snakemake.log[0])
-outcomes = [json.loads(Path(p).read_text()) for p in snakemake.input.outcomes]
+outcomes = [read_outcome(p) for p in snakemake.input.outcomes]
 members = members_table(members_frame(snakemake.params.members), outcomes)
 verdicts, quantities = read_outcomes(outcomes)
 out = snakemake.output
