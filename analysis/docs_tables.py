@@ -189,7 +189,7 @@ def dependence_validation_markdown(table: pd.DataFrame) -> str:
 #: The kinds a parameter's source can be (the bracketed word that opens its comment in
 #: workflow/config/default.yaml).
 KINDS = ("paper", "measured", "datasheet", "model's example", "constant", "chosen")
-#: The config sections whose every key README's parameter table lists.
+#: The config sections whose every key the parameter table (docs/model.md) lists.
 PARAMETER_SECTIONS = (
     ("setup_a", "plant"),
     ("setup_b", "plant"),

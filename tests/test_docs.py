@@ -66,7 +66,7 @@ def _parameters() -> str:
 
 #: (page, block, the Markdown the committed results (or the config) render to).
 BLOCKS = {
-    "parameters": ("README.md", _parameters),
+    "parameters": ("docs/model.md", _parameters),
     "verdicts": ("README.md", lambda: verdict_markdown(_claims())),
     "verdict-sentence": ("README.md", lambda: verdict_sentence(_claims())),
     "panel": ("docs/panel.md", lambda: summary_markdown(_claims())),
@@ -118,7 +118,7 @@ def test_a_table_of_the_docs_is_the_committed_results(name):
 
 def test_every_parameter_says_its_kind_and_every_draw_has_a_row():
     """Each key of the plants, the sensor and the experimenter, and each panel range, opens its
-    config comment with one of the kinds in brackets; the README's table shows every draw."""
+    config comment with one of the kinds in brackets; docs/model.md's table shows every draw."""
     rows = config_parameters(CONFIG.read_text(encoding="utf-8"))
     listed = [r for r in rows if tuple(r["key"].split(".")[:-1]) in PARAMETER_SECTIONS]
     ranges = [r for r in rows if r["key"].startswith("panel.parameters.")]
@@ -138,7 +138,7 @@ def test_every_marked_block_is_checked():
 
 
 def test_the_readme_fits_on_a_few_screens_and_its_verdict_table_on_one():
-    assert len((ROOT / "README.md").read_text(encoding="utf-8").splitlines()) <= 250
+    assert len((ROOT / "README.md").read_text(encoding="utf-8").splitlines()) <= 160
     header = _block("README.md", "verdicts").splitlines()[0]
     assert header.count("|") - 1 <= 8
 
