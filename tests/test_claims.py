@@ -7,6 +7,7 @@ import pandas as pd
 import pytest
 
 from analysis import claims, frames, rules
+from analysis.claims import checks, measurement, types
 from analysis.rules import DOES_NOT_HOLD, HOLDS, INCONCLUSIVE, NOT_EVALUATED, Comparison
 
 # -- analysis.frames -------------------------------------------------------------------------------
@@ -114,7 +115,7 @@ def _peaks(setup, means, sd=1.0, n=30, velocity=None):
     rows = []
     z = (RNG_VALUES[:n] - RNG_VALUES[:n].mean()) / RNG_VALUES[:n].std(ddof=1)
     for case, mean in means.items():
-        for d in claims.DIRECTIONS[setup]:
+        for d in types.DIRECTIONS[setup]:
             for k in range(n):
                 v = (velocity or {}).get(case, 0.5)
                 rows.append(
@@ -131,8 +132,8 @@ def _peaks(setup, means, sd=1.0, n=30, velocity=None):
     return pd.DataFrame(rows)
 
 
-def _spec(check, thresholds, **args):
-    return claims.Spec("X", "5.1", "claim", "rule", check, thresholds, args, "why")
+def _spec(check, thresholds, setup="", **args):
+    return claims.Spec("X", "5.1", "claim", "rule", check, thresholds, args, "why", setup)
 
 
 PD_SMALLEST = {"pairs": [("PD", o) for o in ("NC", "C", "CD", "P")], "all_ok": "ok"}
@@ -148,8 +149,8 @@ PD_SMALLEST = {"pairs": [("PD", o) for o in ("NC", "C", "CD", "P")], "all_ok": "
 )
 def test_check_cases_lower_reaches_each_verdict(means, verdict):
     tables = {"A_peaks": _peaks("A", means)}
-    spec = _spec(claims.check_cases_lower, {"p_hold": 0.05}, setup="A", **PD_SMALLEST)
-    out = claims.check_cases_lower(tables, {}, spec)
+    spec = _spec(checks.check_cases_lower, {"p_hold": 0.05}, setup="A", **PD_SMALLEST)
+    out = checks.check_cases_lower(tables, {}, spec)
     assert out.verdict == verdict
     assert out.basis == "5 sessions (1 a case); 30 windows a case and direction"
     if verdict == HOLDS:
@@ -160,7 +161,7 @@ def test_check_cases_lower_reaches_each_verdict(means, verdict):
 
 def test_a_case_missing_from_the_config_is_not_evaluated_with_the_reason():
     tables = {"A_peaks": _peaks("A", {"NC": 50, "P": 30, "PD": 10})}
-    spec = _spec(claims.check_cases_lower, {"p_hold": 0.05}, setup="A", **PD_SMALLEST)
+    spec = _spec(checks.check_cases_lower, {"p_hold": 0.05}, setup="A", **PD_SMALLEST)
     (row,) = claims.evaluate(tables, {}, [spec])
     assert row.verdict == NOT_EVALUATED
     assert "PD against C" in row.why and "configure" in row.why
@@ -188,12 +189,12 @@ def test_welch_changes_the_verdict_of_unequal_variances_on_real_tests():
     peaks = pd.concat(
         [_peaks("A", {"PD": 10.0}, sd=1.0), _peaks("A", {"CD": 10.0 + diff}, sd=18.8)]
     )
-    spec = _spec(claims.check_cases_lower, {"p_hold": 0.05}, setup="A", pairs=[("PD", "CD")])
+    spec = _spec(checks.check_cases_lower, {"p_hold": 0.05}, setup="A", pairs=[("PD", "CD")])
     from analysis.stats import compare
 
     tt = compare(peaks)
     assert ((tt["p_student"] < 0.05) & (tt["p_welch"] > 0.05)).all(), tt
-    out = claims.check_cases_lower({"A_peaks": peaks}, {}, spec)
+    out = checks.check_cases_lower({"A_peaks": peaks}, {}, spec)
     assert (out.verdict, out.welch) == (HOLDS, INCONCLUSIVE)
 
 
@@ -230,12 +231,12 @@ def _sec6_metrics(setup, rest, travel_mm):
 )  # fmt: skip
 def test_sec6_rest_and_fluctuation_rules(rest, travel, rest_verdict, fluct_verdict):
     tables = {"A_sec6_metrics": _sec6_metrics("A", rest, travel)}
-    rest_spec = _spec(claims.check_comes_to_rest, {"min_share": 0.8}, setup="A")
+    rest_spec = _spec(checks.check_comes_to_rest, {"min_share": 0.8}, setup="A")
     fluct_spec = _spec(
-        claims.check_keeps_fluctuating, {"max_share": 0.2, "p_hold": 0.05}, setup="A"
+        checks.check_keeps_fluctuating, {"max_share": 0.2, "p_hold": 0.05}, setup="A"
     )
-    assert claims.check_comes_to_rest(tables, {}, rest_spec).verdict == rest_verdict
-    assert claims.check_keeps_fluctuating(tables, {}, fluct_spec).verdict == fluct_verdict
+    assert checks.check_comes_to_rest(tables, {}, rest_spec).verdict == rest_verdict
+    assert checks.check_keeps_fluctuating(tables, {}, fluct_spec).verdict == fluct_verdict
 
 
 def _frames(t, beat, planned, force, f, motor):
@@ -262,7 +263,7 @@ def test_reversal_uses_the_complete_windows_and_the_sign_of_f():
     force = np.sin(7 * t) + np.where(beat == 1, -1.0, 1.0)
     f = np.where(beat == 0, -5.0, -5.0)  # always pushes −x: against window 0, with window 1
     frame = _frames(t, beat, planned, force, f, motor=planned)
-    table = claims.reversal_frame("A", frame, 1.5)
+    table = measurement.reversal_frame("A", frame, 1.5)
     assert table["window"].tolist() == [0, 1]
     assert table["direction"].tolist() == ["+x", "-x"]
     assert table["opposes"].tolist() == [True, False]
