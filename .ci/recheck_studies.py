@@ -1,5 +1,5 @@
 """CI's recheck of the studies: regenerate a sample of the committed per-configuration
-outcomes from scratch and compare them byte for byte, then the tables made from all outcomes.
+outcomes from scratch and compare them, then the tables made from all outcomes.
 
 Usage (from the repository root, after the paper-style run)::
 
@@ -11,12 +11,24 @@ configuration is always rechecked. A mismatch fails naming the configuration and
 regenerates it. Then the tables that read every outcome (the panel's, the claims table, the
 realism table) are made again from the committed outcomes, the sampled ones now verified, and
 compared too. Exit status 1 on any mismatch.
+
+Compared how: byte for byte first; where the bytes differ, as CSV or JSON with every text equal
+and every number within ``REL_TOL`` of the committed one (or ``ABS_TOL`` of it near zero), and the
+largest difference printed. The same code gives different last bits on another processor (seen
+2026-12-17: the committed outcomes, made on the machine of earlier sessions, against this code
+regenerated on an AMD EPYC machine, whose sessions are identical message by message from commit
+to commit: up to 3e-8 relative, in a paired p-value; 2e-9 in a session's end error; 1e-14 in a
+peak force), so a byte comparison fails every CI run on a machine that did not make the results,
+whatever the code; a change of the code moves numbers by far more.
 """
 
 from __future__ import annotations
 
 import argparse
+import csv
 import filecmp
+import json
+import math
 import os
 import shutil
 import subprocess
@@ -72,6 +84,9 @@ DERIVED_RULES = [
     "engines_table",
     "guidelines_table",
 ]
+#: The comparison's tolerances (chosen: 30 times the largest difference another processor gave, see
+#: the module's docstring, and a millionth of any value: no verdict, table cell or figure moves so).
+REL_TOL, ABS_TOL = 1e-6, 1e-12
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]  # then the targets, then OPTIONS
 OPTIONS = ["--cores", "all", "--quiet", "rules"]  # (--quiet takes every word after it)
 
@@ -107,8 +122,70 @@ def _commit_seed() -> int:
     return int(head.stdout.strip()[:15], 16)
 
 
+def _cells(path: Path) -> list:
+    """A CSV's rows or a JSON's leaves, in order, numbers as floats."""
+    if path.suffix == ".json":
+        out = []
+
+        def walk(node):
+            if isinstance(node, dict):
+                for k in sorted(node):
+                    out.append(k)
+                    walk(node[k])
+            elif isinstance(node, list):
+                out.append(len(node))
+                for v in node:
+                    walk(v)
+            else:
+                out.append(
+                    float(node)
+                    if isinstance(node, int | float) and node is not True and node is not False
+                    else node
+                )
+
+        walk(json.loads(path.read_text(encoding="utf-8")))
+        return out
+    with open(path, encoding="utf-8", newline="") as f:
+        rows = list(csv.reader(f))
+    return [len(rows)] + [c for row in rows for c in [len(row), *row]]
+
+
+def _number(x):
+    if isinstance(x, float):
+        return x
+    try:
+        return float(x)
+    except (TypeError, ValueError):
+        return None
+
+
+def _difference(committed: Path, made: Path) -> tuple[bool, float]:
+    """(same, the largest relative difference of a number): text equal, numbers within the
+    tolerances; (True, 0) for the same bytes, (False, inf) for what cannot be compared so."""
+    if filecmp.cmp(committed, made, False):
+        return True, 0.0
+    if made.suffix not in (".csv", ".json"):
+        return False, math.inf
+    a, b = _cells(committed), _cells(made)
+    if len(a) != len(b):
+        return False, math.inf
+    worst = 0.0
+    for x, y in zip(a, b, strict=True):
+        nx, ny = _number(x), _number(y)
+        if nx is None or ny is None or not (math.isfinite(nx) and math.isfinite(ny)):
+            if x != y and not (nx is not None and ny is not None and nx == ny):
+                return False, math.inf
+            continue
+        if not math.isclose(nx, ny, rel_tol=REL_TOL, abs_tol=ABS_TOL):
+            return False, abs(nx - ny) / max(abs(nx), ABS_TOL)
+        if nx != ny:
+            worst = max(worst, abs(nx - ny) / max(abs(nx), ABS_TOL))
+    return True, worst
+
+
 def _regenerate(paths: list[Path], extra: list[str]) -> list[str]:
-    """Move the committed ``paths`` aside, make them again, and name those that differ."""
+    """Move the committed ``paths`` aside, make them again, and name those that differ (beyond
+    the tolerances: :func:`_difference`)."""
     aside = Path(tempfile.mkdtemp(prefix="committed-"))
     for k, p in enumerate(paths):
         shutil.copy2(p, aside / str(k))
@@ -117,7 +194,17 @@ def _regenerate(paths: list[Path], extra: list[str]) -> list[str]:
     if done.returncode != 0:
         print(f"FAILED: the workflow exited {done.returncode}", file=sys.stderr)
         sys.exit(1)
-    return [str(p) for k, p in enumerate(paths) if not filecmp.cmp(aside / str(k), p, False)]
+    differing = []
+    for k, p in enumerate(paths):
+        same, worst = _difference(aside / str(k), p)
+        if not same:
+            differing.append(str(p))
+        elif worst:
+            print(
+                f"studies: {p} equal within the tolerances (largest relative difference "
+                f"{worst:.1e})"
+            )
+    return differing
 
 
 def main() -> None:
