@@ -16,11 +16,10 @@ from analysis.dependence import (
     deciding,
     dependence,
     negative_control,
-    positions,
     screen,
-    validate,
     written,
 )
+from analysis.dependence_validation import positions, validate
 
 
 def _design(n: int, k: int, seed: int = 0) -> np.ndarray:

@@ -90,6 +90,7 @@ STUDY_ANALYSIS = (
     "analysis/panel.py",
     "analysis/power.py",
     "analysis/dependence.py",
+    "analysis/dependence_validation.py",
     "analysis/guidelines.py",
     "analysis/sweep.py",
     "analysis/realism.py",

@@ -1,6 +1,6 @@
 """Snakemake script of rule panel_dependence_validation."""
 
-from analysis.dependence import validation_table
+from analysis.dependence_validation import validation_table
 from sims.files import start_job, write_csv
 from sims.panel import PARAMETERS
 
