@@ -52,7 +52,7 @@ import sys
 
 from snakemake.utils import min_version, validate
 
-from sims.errors import UserError
+from sims.errors import UserError  # importing sims pins the kernels for every job (sims.numerics)
 from sims.files import (
     check_workflow_paths,
     remove_stale_temporaries,

@@ -19,17 +19,23 @@ Layout (one room per job):
   panel's members, the realism variants) that the workflow runs as wildcards of its own rules;
   :mod:`sims.guidelines` — the design parameters' sweeps;
 - :mod:`sims.log`, :mod:`sims.files`, :mod:`sims.config`, :mod:`sims.regime` — logs, atomic
-  outputs, configuration and its checks.
+  outputs, configuration and its checks; :mod:`sims.numerics` — the libraries' kernels pinned
+  and the platform recorded beside each study outcome.
 
 **The public API that** :mod:`analysis` **may use** (and nothing else of sims; a test checks it):
 ``sims.log`` (``read_log``, ``to_frame``, ``LogError``, ``damaged_logs_removed``), ``sims.files``
 (``write_csv``, ``write_text``, ``atomic_path``, ``start_job``), ``sims.compensator`` (the
 algorithms), ``sims.identify.laws_from_json``, ``sims.params.true_friction_laws`` and
 ``true_static_levels`` and ``plant_params``, ``sims.experiment.run``, ``sims.config.load``,
-``sims.regime.RegimeError``, ``sims.studies.read_outcome`` (a committed outcome, checked), and
+``sims.regime.RegimeError``, ``sims.studies.read_outcome`` (a committed outcome, checked),
+``sims.numerics`` (``pin``, ``record``: the numerical platform), and
 the sweeps of ``sims.guidelines`` (``SWEEPS``, ``batch_points``,
 ``point_config``). sims never imports analysis.
 """
+
+from sims.numerics import pin as _pin
+
+_pin()  # before anything loads NumPy: the same kernels on every AVX2 machine (sims.numerics)
 
 #: Modules and names of sims that analysis may import (tests/test_architecture.py).
 PUBLIC_FOR_ANALYSIS = {
@@ -43,4 +49,5 @@ PUBLIC_FOR_ANALYSIS = {
     "sims.guidelines": {"SWEEPS", "batch_points", "point_config"},
     "sims.regime": {"RegimeError"},
     "sims.studies": {"read_outcome"},
+    "sims.numerics": {"pin", "record"},
 }

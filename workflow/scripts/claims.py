@@ -3,6 +3,7 @@
 from analysis.claims import lost_sessions, make_claims
 from sims.files import start_job
 from sims.log import damaged_logs_removed
+from sims.numerics import record
 
 start_job(snakemake.log[0])
 with damaged_logs_removed():
@@ -10,3 +11,4 @@ with damaged_logs_removed():
     p, out = snakemake.params, snakemake.output
     lost = lost_sessions(list(snakemake.input.sessions))
     make_claims(inputs, p.config, p.window_s, out.csv, out.md, out.quantities, lost)
+record(out.csv)  # a realism variant's committed outcome (sims.studies.outcome_path)

@@ -6,6 +6,7 @@ import pandas as pd
 
 from analysis.engines import outcome, session_means
 from sims.files import start_job, write_text
+from sims.numerics import record
 
 start_job(snakemake.log[0])
 inputs = snakemake.input
@@ -20,3 +21,4 @@ sessions = pd.concat(
 claims = pd.read_csv(inputs.claims, keep_default_na=False)
 result = outcome(snakemake.wildcards.engine, int(snakemake.wildcards.seed), claims, sessions)
 write_text(snakemake.output[0], json.dumps(result, indent=1, sort_keys=True) + "\n")
+record(snakemake.output[0])

@@ -7,6 +7,7 @@ import yaml
 
 from analysis.sweep import batch_table
 from sims.files import start_job, write_csv
+from sims.numerics import record
 
 start_job(snakemake.log[0])
 w = snakemake.wildcards
@@ -26,3 +27,4 @@ rows = batch_table(
     lambda line: print(line, file=sys.stderr, flush=True),
 )
 write_csv(rows, snakemake.output[0], index=False)
+record(snakemake.output[0])
