@@ -275,8 +275,8 @@ def main() -> None:
         elif not same:  # another or an unrecorded platform: chaotic sessions part ways there
             print(
                 f"studies: NOT FAILED: configuration {i}: {p} differs beyond the tolerances "
-                f"(largest relative difference {worst:.1e}) from the committed one, made on "
-                f"{made or 'an unrecorded platform'}, here {here}: a chaotic session turns "
+                f"(relative difference {worst:.1e} where it first does) from the committed one, "
+                f"made on {made or 'an unrecorded platform'}, here {here}: a chaotic session turns "
                 f"another processor's last bits into other peaks (sims.numerics), so only its "
                 f"regeneration on this platform, recorded, can be rechecked here"
             )
