@@ -18,7 +18,7 @@
 #   results/panel/m<k>/                          panel member k's configuration (sims.studies): the same
 #                                                paths as above below it (runs/ temporary), config.yaml,
 #                                                and outcome.json (committed: its verdicts and inequalities)
-#   results/tables/panel_{members,verdicts,claims,correlation}.csv   the panel (analysis.panel)
+#   results/tables/panel_{members,verdicts,claims,correlation}.csv   the panel (analysis.studies.panel.verdicts)
 #   results/figures/panel_{verdicts,correlation}.{png,pdf}
 #   results/claims.{csv,md}                      the claims: paper-style and over the panel
 #   results/report.html                          snakemake --report results/report.html
@@ -31,7 +31,7 @@
 #                                                verdicts and session mean peaks (committed)
 #   results/tables/engines{,_peaks}.csv, figures/engines.{png,pdf}   what changes with the engine
 #
-#   results/guidelines/m<k>/<setup>_<sweep>.csv  one sweep's rows on member k (sims.guidelines, analysis.sweep;
+#   results/guidelines/m<k>/<setup>_<sweep>.csv  one sweep's rows on member k (sims.studies.guidelines, analysis.studies.guidelines.sweep;
 #                                                committed: the batch's outcome)
 #   results/tables/guidelines{,_points}.csv, saw{,_ttests}.csv   the guidelines and PD_saw vs PD
 #   results/figures/guidelines_{maps,curves}.{png,pdf}, saw.{png,pdf}
@@ -44,7 +44,7 @@
 # Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone),
 # claims, panel, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
 # each realism knob, five more configurations: not part of all); engines (the paper-style run on
-# PyBullet and MuJoCo with several seeds, sims.engine_study: not part of all); guidelines (the paper's future work, issue
+# PyBullet and MuJoCo with several seeds, sims.studies.engines: not part of all); guidelines (the paper's future work, issue
 # 18: sweeps and the saw-wave dither; not part of all); a smoke run: --configfile workflow/config/smoke.yaml
 # Every rule has the package code it runs as an input (workflow/rules/common.smk): editing sims/ or
 # analysis/ reruns what depends on it.
@@ -67,7 +67,7 @@ configfile: "workflow/config/default.yaml"
 
 
 # A bad config is refused here, before any job, in one line naming the key (sims.config), and so
-# is a panel whose ranges are bad or whose members the simulation cannot run (sims.panel), a
+# is a panel whose ranges are bad or whose members the simulation cannot run (sims.studies.panel), a
 # results_dir outside the project or that cannot be written, an interpreter path that Snakemake
 # cannot run (sims.files), and a damaged committed outcome (sims.studies: before any job, as
 # Snakemake deletes a failed job's outputs, the committed tables among them).

@@ -40,9 +40,9 @@ import time
 from pathlib import Path
 
 from sims.config import load
-from sims.guidelines import SWEEPS, batch_points
 from sims.numerics import SUFFIX, platform, recorded
 from sims.studies import coverage_by_sampling, outcome_path, sample, study_ids
+from sims.studies.guidelines import SWEEPS, batch_points
 
 #: Job-seconds of one panel member's, realism variant's or engines configuration on this kind of
 #: machine (measured: panel member 3 regenerated alone, 189 s user + 9 s system; an engines

@@ -8,16 +8,16 @@ Layout (one room per job):
 - :mod:`sims.plants` — the devices in PyBullet behind one interface
   (:class:`sims.plants.base.Plant`), their URDFs in ``sims/plants/models``, the friction they
   apply (:mod:`sims.plants.friction`: breakaway, Stribeck, Coulomb, viscous);
-- :mod:`sims.sensor` — the force sensor's bandwidth and noise; :mod:`sims.realism` — the realism
-  knobs and the configs that switch them;
+- :mod:`sims.sensor` — the force sensor's bandwidth and noise; :mod:`sims.studies.realism` — the
+  realism knobs and the configs that switch them;
 - :mod:`sims.hand` — the simulated experimenter;
 - :mod:`sims.params` — config → parameter objects, the experiment as data (the only reader of
   config sections);
 - :mod:`sims.sessions` — one session builder per setup; :mod:`sims.loop` — the closed loop;
 - :mod:`sims.experiment` — a run from config to log; :mod:`sims.identify` — Sec. 2.2–2.3;
-- :mod:`sims.panel` — the panel's members; :mod:`sims.studies` — the studies' configurations (the
-  panel's members, the realism variants) that the workflow runs as wildcards of its own rules;
-  :mod:`sims.guidelines` — the design parameters' sweeps;
+- :mod:`sims.studies.panel` — the panel's members; :mod:`sims.studies` — the studies' configurations
+  (the panel's members, the realism variants) that the workflow runs as wildcards of its own rules;
+  :mod:`sims.studies.guidelines` — the design parameters' sweeps;
 - :mod:`sims.log`, :mod:`sims.files`, :mod:`sims.config`, :mod:`sims.regime` — logs, atomic
   outputs, configuration and its checks; :mod:`sims.numerics` — the libraries' kernels pinned
   and the platform recorded beside each study outcome.
@@ -29,7 +29,7 @@ algorithms), ``sims.identify.laws_from_json``, ``sims.params.true_friction_laws`
 ``true_static_levels`` and ``plant_params``, ``sims.experiment.run``, ``sims.config.load``,
 ``sims.regime.RegimeError``, ``sims.studies.read_outcome`` (a committed outcome, checked),
 ``sims.numerics`` (``pin``, ``record``: the numerical platform), and
-the sweeps of ``sims.guidelines`` (``SWEEPS``, ``batch_points``,
+the sweeps of ``sims.studies.guidelines`` (``SWEEPS``, ``batch_points``,
 ``point_config``). sims never imports analysis.
 """
 
@@ -46,7 +46,7 @@ PUBLIC_FOR_ANALYSIS = {
     "sims.params": {"true_friction_laws", "true_static_levels", "plant_params"},
     "sims.experiment": {"run"},
     "sims.config": {"load"},
-    "sims.guidelines": {"SWEEPS", "batch_points", "point_config"},
+    "sims.studies.guidelines": {"SWEEPS", "batch_points", "point_config"},
     "sims.regime": {"RegimeError"},
     "sims.studies": {"read_outcome"},
     "sims.numerics": {"pin", "record"},

@@ -159,3 +159,29 @@ def test_nothing_but_the_benchmarks_starts_snakemake():
             if "snakemake " in line and ("shell" in line or line.strip().startswith('"')):
                 offenders.append(f"{rules.name}: line {i}")
     assert offenders == []
+
+
+#: The folders each package's code digests leave out of what the sessions (sims) and a
+#: configuration's claims (analysis) run (workflow/rules/common.smk).
+NOT_IN_THE_RUNS = {"sims": ("studies",), "analysis": ("studies", "figures", "docs")}
+
+
+@pytest.mark.parametrize("package", PACKAGES)
+def test_what_a_run_digests_imports_no_study(package):
+    """The code digests leave the studies/ folders out of what the sessions and a configuration's
+    claims run, which is sound only if none of that code imports a study: a study derives
+    configurations and reads outcomes, and is never a part of a session or of a claims job."""
+    left_out = tuple(f"{package}.{f}" for f in NOT_IN_THE_RUNS[package])
+    studies = f"{package}.studies"
+
+    def inside(m: str, folders: tuple[str, ...]) -> bool:
+        return any(m == f or m.startswith(f + ".") for f in folders)
+
+    offenders = [
+        f"{m}: {imported}"
+        for m, path in _sources(package).items()
+        if not inside(m, left_out)
+        for imported, name in _imports(path)
+        if inside(imported, (studies,)) or (imported == package and name == "studies")
+    ]
+    assert offenders == []

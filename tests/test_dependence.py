@@ -1,5 +1,5 @@
-"""Which unknowns decide a claim (analysis.dependence): the rank regressions against independent
-computations, their invariances, the family's multiplicity and negative control, and the
+"""Which unknowns decide a claim (analysis.studies.panel.dependence): the rank regressions against
+independent computations, their invariances, the family's multiplicity and negative control, and the
 synthetic members whose answer is known."""
 
 import numpy as np
@@ -11,7 +11,7 @@ from scipy import stats
 from scipy.stats import qmc
 
 from analysis.claims import CLAIMS
-from analysis.dependence import (
+from analysis.studies.panel.dependence import (
     FDR,
     deciding,
     dependence,
@@ -19,7 +19,7 @@ from analysis.dependence import (
     screen,
     written,
 )
-from analysis.dependence_validation import positions, validate
+from analysis.studies.panel.dependence_validation import positions, validate
 
 
 def _design(n: int, k: int, seed: int = 0) -> np.ndarray:

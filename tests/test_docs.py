@@ -10,7 +10,7 @@ import pandas as pd
 import pytest
 import yaml
 
-from analysis.docs_tables import (
+from analysis.docs.tables import (
     KINDS,
     PARAMETER_SECTIONS,
     config_parameters,
@@ -22,12 +22,17 @@ from analysis.docs_tables import (
     sec5_ttests_markdown,
     sec6_summary_markdown,
 )
-from analysis.engines import claims_markdown as engines_claims_markdown
-from analysis.engines import peaks_markdown as engines_peaks_markdown
-from analysis.guidelines import guidelines_markdown, saw_markdown
-from analysis.panel import members_markdown, summary_markdown, verdict_markdown, verdict_sentence
-from analysis.realism import markdown as realism_markdown
-from sims.panel import PARAMETERS
+from analysis.studies.engines import claims_markdown as engines_claims_markdown
+from analysis.studies.engines import peaks_markdown as engines_peaks_markdown
+from analysis.studies.guidelines.tables import guidelines_markdown, saw_markdown
+from analysis.studies.panel.verdicts import (
+    members_markdown,
+    summary_markdown,
+    verdict_markdown,
+    verdict_sentence,
+)
+from analysis.studies.realism import markdown as realism_markdown
+from sims.studies.panel import PARAMETERS
 
 ROOT = Path(__file__).resolve().parents[1]
 TABLES = ROOT / "results" / "tables"

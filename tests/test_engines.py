@@ -1,4 +1,4 @@
-"""The engines study's tables (analysis.engines): known answers on made-up outcomes, and the
+"""The engines study's tables (analysis.studies.engines): known answers on made-up outcomes, and the
 figure drawn from them."""
 
 import math
@@ -6,7 +6,7 @@ import math
 import pandas as pd
 import pytest
 
-from analysis.engines import (
+from analysis.studies.engines import (
     claims_table,
     engine_dependent,
     outcome,

@@ -1,5 +1,6 @@
-"""The guidelines' sweeps (sims.guidelines), their reduction (analysis.sweep) and the tables read
-from them (analysis.guidelines), on known answers and synthetic rows."""
+"""The guidelines' sweeps (sims.studies.guidelines), their reduction
+(analysis.studies.guidelines.sweep) and the tables read from them
+(analysis.studies.guidelines.tables), on known answers and synthetic rows."""
 
 import copy
 import math
@@ -8,10 +9,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from analysis.guidelines import guidelines_table, point_summary, saw_claims
-from analysis.sweep import dither_oscillation_counts, static_switches_per_s
+from analysis.studies.guidelines.sweep import dither_oscillation_counts, static_switches_per_s
+from analysis.studies.guidelines.tables import guidelines_table, point_summary, saw_claims
 from sims.config import ConfigError, load
-from sims.guidelines import (
+from sims.studies.guidelines import (
     DESIGN,
     SWEEPS,
     batch_ids,

@@ -41,8 +41,9 @@ def test_fit_recovers_a_known_law_exactly():
 
 
 def ideal():
-    """The default config with every realism knob off (sims.realism): the compensator's model."""
-    from sims.realism import variant_config
+    """The default config with every realism knob off (sims.studies.realism): the compensator's
+    model."""
+    from sims.studies.realism import variant_config
 
     return variant_config(load(), "ideal")
 

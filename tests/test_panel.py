@@ -13,7 +13,8 @@ from hypothesis import strategies as st
 from scipy import stats
 
 from analysis.claims import CLAIMS
-from analysis.panel import (
+from analysis.rules import DOES_NOT_HOLD, HOLDS, INCONCLUSIVE
+from analysis.studies.panel.verdicts import (
     LOST,
     claim_setup,
     correlations,
@@ -24,9 +25,8 @@ from analysis.panel import (
     read_outcomes,
     wilson_interval,
 )
-from analysis.rules import DOES_NOT_HOLD, HOLDS, INCONCLUSIVE
-from sims import panel as P
 from sims.config import ConfigError, load, validate
+from sims.studies import panel as P
 
 
 @pytest.fixture(scope="module")
@@ -269,7 +269,7 @@ def _panel(effects, claim="S5.1-b", lost=()):
     for m, e in enumerate(effects):
         verdict = LOST if m in lost else HOLDS if e > 0 else INCONCLUSIVE
         verdict_rows.append({"member": m, "id": claim, "verdict": verdict})
-        if m in lost:  # a lost member has no quantities (sims.panel.outcome_from_tables)
+        if m in lost:  # a lost member has no quantities (sims.studies.panel.outcome_from_tables)
             continue
         for where in ("+x", "-x"):
             for low, high in (("PD", "P"), ("CD", "C")):

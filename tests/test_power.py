@@ -1,5 +1,5 @@
-"""The panel's power analysis (analysis.power): known answers of the paired t-test's sample size,
-its invariants, and how a claim's number of members is chosen from its inequalities."""
+"""The panel's power analysis (analysis.studies.panel.power): known answers of the paired t-test's
+sample size, its invariants, and how a claim's number of members is chosen from its inequalities."""
 
 import math
 
@@ -10,8 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from analysis.claims import CLAIMS
-from analysis.panel import panel_claims
-from analysis.power import (
+from analysis.studies.panel.power import (
     detectable_effect,
     effect_size,
     members_needed,
@@ -21,6 +20,7 @@ from analysis.power import (
     robustness,
     share_by_members,
 )
+from analysis.studies.panel.verdicts import panel_claims
 
 
 def test_members_needed_matches_gpower():

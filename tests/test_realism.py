@@ -298,7 +298,7 @@ def test_variant_config_switches_the_other_knobs_off():
     """``ideal`` is the compensator's model family (S = F, no delay, an ideal sensor, a perfect
     gravity model); a knob's variant keeps that knob only; ``all`` is the config; the input is
     left untouched; an unknown variant is refused naming the allowed ones."""
-    from sims.realism import VARIANTS, variant_config
+    from sims.studies.realism import VARIANTS, variant_config
 
     config = load()
     before = repr(config)
@@ -322,7 +322,7 @@ def test_variant_config_switches_the_other_knobs_off():
 def test_realism_table_marks_the_verdicts_that_move(tmp_path):
     """Three variants of two claims: the table is long (claim × variant), marks a verdict that
     differs from the ideal plant's, and ``moved_by`` names the variants that move each claim."""
-    from analysis.realism import moved_by, realism_table
+    from analysis.studies.realism import moved_by, realism_table
 
     paths = {}
     for variant, verdicts in {

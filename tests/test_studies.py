@@ -7,9 +7,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from sims import panel as P
 from sims.config import load
-from sims.realism import VARIANTS, variant_config
 from sims.studies import (
     ALIASES,
     configurations,
@@ -20,6 +18,8 @@ from sims.studies import (
     sample,
     study_ids,
 )
+from sims.studies import panel as P
+from sims.studies.realism import VARIANTS, variant_config
 
 
 @pytest.fixture(scope="module")
@@ -59,7 +59,7 @@ def test_the_engines_study_pairs_the_engines_by_seed(config):
     """engines/<engine>/s<k> is the reference with that engine and seed alone; the one with the
     reference's engine and seed is the reference (not run twice); a reference of several seeds,
     or of a seed the study has not, aliases none."""
-    from sims.engine_study import alias, engine_config
+    from sims.studies.engines import alias, engine_config
 
     configs = configurations(config)
     mujoco = configs["engines/mujoco/s2"]

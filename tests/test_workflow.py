@@ -125,7 +125,7 @@ def test_the_guidelines_ran_on_both_members(smoke):
     import yaml
 
     from sims.config import load
-    from sims.guidelines import batch_ids
+    from sims.studies.guidelines import batch_ids
 
     config = load()  # the default, with the smoke run's guidelines and panel
     smoke_config = yaml.safe_load((ROOT / "workflow" / "config" / "smoke.yaml").read_text())
@@ -161,9 +161,9 @@ def test_the_guidelines_ran_on_both_members(smoke):
 
 
 def test_dry_run_of_the_guidelines_is_consistent():
-    """The default guidelines: one batch job per batch of sims.guidelines.batch_ids."""
+    """The default guidelines: one batch job per batch of sims.studies.guidelines.batch_ids."""
     from sims.config import load
-    from sims.guidelines import batch_ids
+    from sims.studies.guidelines import batch_ids
 
     done = subprocess.run(
         [sys.executable, "-m", "snakemake", "-n", "guidelines", "--cores", "2", "-q", "rules"],
@@ -276,7 +276,7 @@ def test_dry_run_of_the_engines_target_is_consistent():
 def test_dry_run_of_the_realism_target_is_consistent():
     """`snakemake -n realism`: each variant but ``all`` (the reference itself) is a configuration
     whose sessions and claims are jobs of the DAG, then the table and the figure."""
-    from sims.realism import VARIANTS
+    from sims.studies.realism import VARIANTS
 
     counts = _job_counts("realism", "--forceall")
     variants = len(VARIANTS) - 1
@@ -308,6 +308,13 @@ def _edit(path: Path) -> None:
     os.utime(path, (later, later))
 
 
+def _new_module(path: Path) -> None:
+    """A module that no list names, newer than every output."""
+    path.write_text('"""Added by the test."""\n')
+    later = time.time() + 60
+    os.utime(path, (later, later))
+
+
 @workflow
 def test_a_damaged_log_is_simulated_again_by_the_next_run(smoke_work):
     """A reference log cut in half: the run that reads it names it and removes it (its peaks
@@ -336,13 +343,17 @@ def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     _, run, _ = smoke_work
     work = run.parent
     assert "Nothing to be done" in _dry_run_jobs(smoke_work)
-    _edit(work / "analysis" / "power.py")  # the panel's own analysis: no member reruns
+    _edit(work / "analysis" / "studies" / "panel" / "power.py")  # a study's: no member reruns
     jobs = _dry_run_jobs(smoke_work)
     assert "rule panel_table:" in jobs and "rule peaks:" not in jobs
+    # what reruns is decided by folders: a new module of a study reruns no session
+    _new_module(work / "sims" / "studies" / "new_study.py")
+    jobs = _dry_run_jobs(smoke_work)
+    assert "rule simulate:" not in jobs and "rule identify:" not in jobs
     _edit(work / "analysis" / "peaks.py")
     jobs = _dry_run_jobs(smoke_work)
     assert "rule peaks:" in jobs and "rule claims:" in jobs
     assert "rule simulate:" not in jobs and "rule identify:" not in jobs  # (a member's logs: temp)
-    _edit(work / "sims" / "hand.py")
+    _new_module(work / "sims" / "new_part.py")  # a new module of the simulations reruns them
     jobs = _dry_run_jobs(smoke_work)
     assert "rule simulate:" in jobs and "rule simulate_study:" in jobs

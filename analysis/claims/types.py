@@ -27,7 +27,7 @@ class Quantity:
 
     A comparison of cases has the two cases' means; a threshold claim has the measured value and
     the threshold on the sides the claim puts them (``at least 6 N``: low = 6, high = the value).
-    The panel (:mod:`analysis.panel`) tests each one across members.
+    The panel (:mod:`analysis.studies.panel.verdicts`) tests each one across members.
     """
 
     where: str

@@ -1,6 +1,6 @@
 """The engines figure, from ``results/tables/engines.csv`` and ``engines_peaks.csv``
-(:mod:`analysis.engines`): mean peaks on one engine against the other, and each claim's verdict
-on each engine and seed."""
+(:mod:`analysis.studies.engines`): mean peaks on one engine against the other, and each claim's
+verdict on each engine and seed."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
-"""The guidelines' figures (:mod:`analysis.guidelines`): member 0's two-parameter maps, the
-one-parameter curves over the panel's members, and PD_saw against PD per member. The paper's
-value of each parameter is marked."""
+"""The guidelines' figures (:mod:`analysis.studies.guidelines.tables`): member 0's two-parameter
+maps, the one-parameter curves over the panel's members, and PD_saw against PD per member. The
+paper's value of each parameter is marked."""
 
 from __future__ import annotations
 

@@ -1,6 +1,6 @@
-"""The panel's figures (:mod:`analysis.panel`): each claim's verdict per member, the rank
-correlation of each claim's margin with each drawn parameter, and each claim's share of members
-holding against the number of members (:mod:`analysis.power`)."""
+"""The panel's figures (:mod:`analysis.studies.panel.verdicts`): each claim's verdict per member,
+the rank correlation of each claim's margin with each drawn parameter, and each claim's share of
+members holding against the number of members (:mod:`analysis.studies.panel.power`)."""
 
 from __future__ import annotations
 
@@ -9,7 +9,7 @@ import pandas as pd
 
 from analysis import style
 from analysis.figures.realism import CELLS
-from analysis.panel import LOST, P_CORRELATION
+from analysis.studies.panel.verdicts import LOST, P_CORRELATION
 
 #: A lost member's cell (the device lost: no verdict).
 LOST_CELL = ("#555555", "L")
@@ -60,7 +60,8 @@ def draw_verdicts(verdicts: pd.DataFrame, claims: pd.DataFrame):
 
 def draw_correlation(correlation: pd.DataFrame):
     """Claims × parameters: Spearman's ρ of the claim's margin with the parameter; a dot marks
-    p < :data:`analysis.panel.P_CORRELATION` (uncorrected), a cross a pair that cannot act."""
+    p < :data:`analysis.studies.panel.verdicts.P_CORRELATION` (uncorrected), a cross a pair that
+    cannot act."""
     import matplotlib.pyplot as plt
 
     style.use()
@@ -132,7 +133,7 @@ def draw_share_by_members(shares: pd.DataFrame, power: pd.DataFrame):
 
 def share_from_tables(verdicts_csv: str, power_csv: str, png: str, pdf: str | None) -> None:
     """Draw the share-against-members figure from the panel's verdicts and power tables."""
-    from analysis.power import share_by_members
+    from analysis.studies.panel.power import share_by_members
 
     verdicts = pd.read_csv(verdicts_csv, keep_default_na=False)
     power = pd.read_csv(power_csv, keep_default_na=False, dtype={"members_needed": str})

@@ -1,5 +1,5 @@
 """The realism figure: each claim's verdict (rows) under each variant of the plant (columns),
-from ``results/tables/realism.csv`` (:mod:`analysis.realism`)."""
+from ``results/tables/realism.csv`` (:mod:`analysis.studies.realism`)."""
 
 from __future__ import annotations
 

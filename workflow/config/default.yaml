@@ -145,13 +145,13 @@ hand:
   correction_gain_n_per_m_s: 1000.0      # [chosen] B_h K_h / (m K_v) ≥ 5 for either device's inertia m (sims/hand.py)
   correction_leak_s: 0.1                 # [chosen] past the plan, the extra push is released within a reaction time
 
-engines:                                 # the paper-style run on each physics engine (sims.engine_study; docs/engines.md; `snakemake engines`)
+engines:                                 # the paper-style run on each physics engine (sims.studies.engines; docs/engines.md; `snakemake engines`)
   seeds: [0, 1, 2, 3]                    # chosen: four session seeds a case and engine, paired across engines, the replicates of a test with the session as the unit (as the physics step's convergence table)
 
-panel:                                   # the claims over simulated experimenters and devices (sims.panel, analysis.panel; docs/panel.md)
+panel:                                   # the claims over simulated experimenters and devices (sims.studies.panel, analysis.studies.panel.verdicts; docs/panel.md)
   members: 48                            # chosen: M = 48 members, member 0 the configuration above (the paper-style run): the largest number the pilot's power table asks for, up to its cap max_members (tables/panel_power.csv: 3 claims need 21–26, 8 more than 48)
   pilot_members: 12                      # chosen: the pilot, members 0–11 (issue 16's panel, sized before any power estimate): its members and outcomes are kept as members grow; the members needed are the pilot's
-  seed: 0                                # chosen: the panel's own seed (the pilot's optimised Latin hypercube; seed + 1 the rest's, sims.panel); member k's sessions use seed k
+  seed: 0                                # chosen: the panel's own seed (the pilot's optimised Latin hypercube; seed + 1 the rest's, sims.studies.panel); member k's sessions use seed k
   keep_logs: false                       # members' session logs removed once their claims are written (member 0's are the run above)
   max_members: 48                        # chosen: the cap of the power table (tables/panel_power.csv): a claim needing more members than this to reach 80 % power at its own p threshold is reported as "> 48" (4 × the pilot)
   parameters:                            # each drawn uniformly on [low, high] (scale log: uniformly in its logarithm); sources:
@@ -182,7 +182,7 @@ panel:                                   # the claims over simulated experimente
     sensor_noise_sd_n: {low: 0.05, high: 0.2, scale: log}              # [chosen] half to twice the reference's resolution class
     gravity_model_mass_error: {low: -0.05, high: 0.05}                 # [chosen] a CAD or catalogue mass model of a cast arm is good to about 5 %, either way
 
-guidelines:                              # the paper's future work (sims.guidelines, analysis.guidelines; docs/guidelines.md)
+guidelines:                              # the paper's future work (sims.studies.guidelines, analysis.studies.guidelines.tables; docs/guidelines.md)
   members: 12                            # chosen: the curves run on the panel's pilot, members 0–11 (the maps on member 0 alone): 48 members would quadruple the 220 batches
   saw_members: 12                        # chosen: the saw comparison on the pilot's 12 members (about 1 min of sessions a member)
   sec5_cycles: 10                        # chosen: a sweep's Sec. 5 sessions are cut from 30 to 10 cycles (20 windows): a third of the cost; the saw comparison keeps 30

@@ -32,7 +32,7 @@ rule paper_claims:
 
 
 rule claims:
-    """The claims table: the paper-style verdicts with the panel's beside them (analysis.panel):
+    """The claims table: the paper-style verdicts with the panel's beside them (analysis.studies.panel.verdicts):
     results/claims.{csv,md}, and the verdict table the HTML report opens on
     (report/verdicts.rst, included by workflow/report/workflow.rst)."""
     input:

@@ -69,50 +69,38 @@ def _code(package):
 
 
 #: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
-#: analysis stages are downstream of the simulations, so a sims edit reruns them too).
-#: (sims/panel.py, sims/realism.py, sims/engine_study.py and sims/studies.py derive the studies' configurations: a
-#: configuration's values reach its jobs through their parameters, so editing those modules
-#: reruns only what they change; sims/guidelines.py defines the sweeps, an input of their
-#: batches only.)
-NOT_SIMULATED = (
-    "sims/panel.py",
-    "sims/realism.py",
-    "sims/studies.py",
-    "sims/engine_study.py",
-    "sims/guidelines.py",
-    "sims/layout.py",  # the Foxglove layout: no rule runs it
-)
-SIMS_CODE = [p for p in _code(sims) if not p.endswith(NOT_SIMULATED)]
+#: analysis stages are downstream of the simulations, so a sims edit reruns them too). Made from
+#: folders, never from lists of files: a new module joins the set of the folder it is put in.
+#: - the sessions: sims/ but its studies/ folder (sims/layout.py, the Foxglove layout, counts: it
+#:   follows the log's channels; the studies derive configurations, whose values
+#:   reach the jobs through their parameters, so editing a study reruns only what it changes);
+#: - a configuration's claims: analysis/ but its studies/ (the studies' own tables), figures/
+#:   (drawing only) and docs/ (the docs' tables: no rule runs them);
+#: - a guidelines batch: both, with the sweeps' definitions and their reduction to rows (the
+#:   guidelines study's sims/studies/guidelines.py and analysis/studies/guidelines/sweep.py).
+SIMS_ROOT = Path(sims.__file__).resolve().parent
+ANALYSIS_ROOT = Path(analysis.__file__).resolve().parent
+
+
+def _outside(paths, root, *folders):
+    """``paths`` but those in the given folders of ``root``."""
+    return [p for p in paths if Path(p).relative_to(root).parts[0] not in folders]
+
+
+SIMS_CODE = _outside(_code(sims), SIMS_ROOT, "studies")
 ANALYSIS_CODE = _code(analysis)
-#: What a configuration's claims run: the package code but the studies' own analysis and the
-#: figures (editing them must not rerun every member).
-STUDY_ANALYSIS = (
-    "analysis/panel.py",
-    "analysis/power.py",
-    "analysis/dependence.py",
-    "analysis/dependence_validation.py",
-    "analysis/guidelines.py",
-    "analysis/sweep.py",
-    "analysis/realism.py",
-    "analysis/engines.py",
-    "analysis/docs_tables.py",  # the docs' tables: no rule runs it
-)
-CLAIMS_CODE = [
-    p for p in ANALYSIS_CODE if "/figures/" not in p and not p.endswith(STUDY_ANALYSIS)
-]
-#: What a guidelines batch runs: the sessions' code, the sweeps' definitions and the reduction to
-#: rows (not the tables read from them: editing those reruns no session).
+CLAIMS_CODE = _outside(ANALYSIS_CODE, ANALYSIS_ROOT, "studies", "figures", "docs")
 BATCH_CODE = [
     *SIMS_CODE,
     *CLAIMS_CODE,
-    str(Path(sims.__file__).parent / "guidelines.py"),
-    str(Path(analysis.__file__).parent / "sweep.py"),
+    str(SIMS_ROOT / "studies" / "guidelines.py"),
+    str(ANALYSIS_ROOT / "studies" / "guidelines" / "sweep.py"),
 ]
 #: The code sets by name: each is one digest file (workflow/rules/code.smk, sims.files.code_digest),
 #: the one code input of the rules that run it.
 CODE = {"sims": SIMS_CODE, "claims": CLAIMS_CODE, "analysis": ANALYSIS_CODE, "batch": BATCH_CODE}
 #: The repository's root: the digests name the files relative to it.
-REPOSITORY = Path(sims.__file__).resolve().parent.parent
+REPOSITORY = SIMS_ROOT.parent
 
 
 def code(name):

@@ -1,4 +1,4 @@
-# The engines study (sims.engine_study, analysis.engines): `snakemake engines`. Each
+# The engines study (sims.studies.engines, analysis.studies.engines): `snakemake engines`. Each
 # configuration engines/<engine>/s<seed> is the paper-style run on one physics engine with one
 # session seed; its sessions, identification, tables and claims are jobs of this workflow's own
 # rules under results/engines/<engine>/s<seed>/, its session logs temporary. The configuration
@@ -8,7 +8,7 @@
 
 from pathlib import Path
 
-from sims.engine_study import alias, engine_ids
+from sims.studies.engines import alias, engine_ids
 
 ENGINE_IDS = engine_ids(config)
 ENGINE_ALIAS = alias(config)
@@ -26,10 +26,10 @@ def engine_tables(wildcards):
 
 rule engines_outcome:
     """One configuration's outcome: its claims' verdicts and its sessions' mean peak forces
-    (analysis.engines.outcome). Committed."""
+    (analysis.studies.engines.outcome). Committed."""
     input:
         unpack(engine_tables),
-        code=str(Path(analysis.__file__).parent / "engines.py"),
+        code=str(ANALYSIS_ROOT / "studies" / "engines.py"),
     output:
         R("engines/{engine}/s{seed}/outcome.json"),
     log:
@@ -43,7 +43,7 @@ rule engines_outcome:
 rule engines_table:
     """Per claim the verdict on each engine and seed; per setup, experiment, case and direction
     the mean peak on each engine, their difference and a paired test over the seeds
-    (analysis.engines)."""
+    (analysis.studies.engines)."""
     input:
         outcomes=[R(f"{i}/outcome.json") for i in ENGINE_IDS],
         reference=R("tables/claims_paper.csv"),

@@ -1,11 +1,11 @@
-# The paper's future work (sims.guidelines, analysis.sweep, analysis.guidelines):
+# The paper's future work (sims.studies.guidelines, analysis.studies.guidelines.sweep, analysis.studies.guidelines.tables):
 # `snakemake guidelines`. A batch is one sweep of the compensator's design parameters (or the
 # saw-wave comparison) on one setup and one member of the panel, its sessions run in memory and
 # reduced to rows (no logs); then the points' summary, the guidelines table, the saw comparison and
 # their figures. Member 0 is the configuration itself; member k ≥ 1 runs on its panel config and
 # the friction its own identification found (not the rest of its run).
 
-from sims.guidelines import batch_ids
+from sims.studies.guidelines import batch_ids
 
 GUIDELINE_BATCHES = batch_ids(config)
 
@@ -24,7 +24,7 @@ def batch_member_inputs(wildcards):
 
 
 rule guidelines_batch:
-    """One sweep on one setup and member: every point's session, reduced to rows (analysis.sweep)."""
+    """One sweep on one setup and member: every point's session, reduced to rows (analysis.studies.guidelines.sweep)."""
     input:
         unpack(batch_member_inputs),
         code=code("batch"),
@@ -46,7 +46,7 @@ rule guidelines_batch:
 
 rule guidelines_table:
     """The points' summary, the paper's rules of thumb tested over the panel, and PD_saw against
-    PD (analysis.guidelines)."""
+    PD (analysis.studies.guidelines.tables)."""
     input:
         batches=[R(f"guidelines/m{m}/{s}_{w}.csv") for m, s, w in GUIDELINE_BATCHES],
         code=code("analysis"),

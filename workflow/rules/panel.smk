@@ -1,11 +1,11 @@
-# The panel of simulated experimenters and devices (sims.panel, analysis.panel).
+# The panel of simulated experimenters and devices (sims.studies.panel, analysis.studies.panel.verdicts).
 # Member 0 is the paper-style run itself (results/); member k ≥ 1 is a configuration of the
 # studies (sims.studies): its sessions, identification, tables and claims are jobs of this
 # workflow's own rules under results/panel/m<k>/, its session logs temporary (panel.keep_logs
 # keeps them). Its outcome (verdicts and measured inequalities, small) is committed. Then the
 # members' table, the panel's claims, the correlations and their figures.
 
-from sims.panel import draw_members
+from sims.studies.panel import draw_members
 from sims.studies import panel_ids
 
 #: Every member's drawn parameter values, member 0 (the reference) first: fixed by the config.
@@ -15,7 +15,7 @@ MEMBER = r"0[1-9]|[1-9]\d+"
 
 
 rule panel_config:
-    """The complete config of one drawn member (sims.panel.member_config), as a record and for
+    """The complete config of one drawn member (sims.studies.panel.member_config), as a record and for
     the guidelines' batches on it."""
     output:
         R("panel/m{member}/config.yaml"),
@@ -44,7 +44,7 @@ rule panel_outcome:
     studies regenerates and compares."""
     input:
         unpack(member_claims),
-        code=str(Path(sims.__file__).parent / "panel.py"),  # sims.panel.outcome_from_tables
+        code=str(SIMS_ROOT / "studies" / "panel.py"),  # sims.studies.panel.outcome_from_tables
     output:
         R("panel/m{member}/outcome.json"),
     log:
@@ -57,9 +57,9 @@ rule panel_outcome:
 
 rule panel_table:
     """The members' parameters and outcomes, their verdicts, the panel's claims, the rank
-    correlations of each claim's margin with each parameter (analysis.panel), the unknowns each
-    claim depends on (analysis.dependence), and the members each claim needs for 80 % power with
-    the pilot's effects, beside what the whole panel decided (analysis.power)."""
+    correlations of each claim's margin with each parameter (analysis.studies.panel.verdicts), the unknowns each
+    claim depends on (analysis.studies.panel.dependence), and the members each claim needs for 80 % power with
+    the pilot's effects, beside what the whole panel decided (analysis.studies.panel.power)."""
     input:
         outcomes=expand(R("panel/m{member}/outcome.json"), member=PANEL_IDS),
         code=code("analysis"),
@@ -111,7 +111,7 @@ rule panel_correlation_figure:
 
 rule panel_share_figure:
     """Each claim's share of members holding against the number of members, and the members it
-    needs (analysis.power, analysis.figures.panel)."""
+    needs (analysis.studies.panel.power, analysis.figures.panel)."""
     input:
         verdicts=R("tables/panel_verdicts.csv"),
         power=R("tables/panel_power.csv"),
@@ -126,7 +126,7 @@ rule panel_share_figure:
 
 
 rule panel_dependence_validation:
-    """The dependence method (analysis.dependence) on synthetic members with known answers — a
+    """The dependence method (analysis.studies.panel.dependence) on synthetic members with known answers — a
     monotone effect, a |x − x0| effect, an interaction of two unknowns, pure noise — on the
     panel's own design (all members, and the pilot's), beside the earlier rank correlation and
     Chatterjee's ξ: how often each is recovered, and the false reports."""

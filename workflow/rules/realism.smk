@@ -1,11 +1,11 @@
-# The claims under each realism knob of the plants (sims.realism): `snakemake realism`.
+# The claims under each realism knob of the plants (sims.studies.realism): `snakemake realism`.
 # Each variant is a configuration of the studies (sims.studies): its sessions, identification,
 # tables and claims are jobs of this workflow's own rules under results/realism/<variant>/, its
 # session logs temporary. The variant "all" is the reference configuration itself: its claims
 # are the paper-style run's. Each variant's claims table is committed (CI's sample of the studies
 # regenerates and compares it).
 
-from sims.realism import VARIANTS
+from sims.studies.realism import VARIANTS
 
 
 def variant_claims(variant):
@@ -14,7 +14,7 @@ def variant_claims(variant):
 
 
 rule realism_table:
-    """Claims × variants: results/tables/realism.csv (analysis.realism)."""
+    """Claims × variants: results/tables/realism.csv (analysis.studies.realism)."""
     input:
         claims=[variant_claims(v) for v in VARIANTS],
         code=code("analysis"),

@@ -610,7 +610,7 @@ properties:
 
   guidelines:
     description: >
-      The paper's future work (sims.guidelines, analysis.guidelines;
+      The paper's future work (sims.studies.guidelines, analysis.studies.guidelines.tables;
       docs/guidelines.md): sweeps of the compensator's design parameters on member 0 (maps) and over
       the panel's first members (curves), and PD_saw (the encoder-triggered saw-wave dither)
       against PD. Axes: stiffness_ratio K/K_b (K_b the belt's or joint 0's drive stiffness),
@@ -699,7 +699,7 @@ properties:
             items: {type: number}
   engines:
     description: >
-      The engines study (sims.engine_study, docs/engines.md): the reference configuration on each
+      The engines study (sims.studies.engines, docs/engines.md): the reference configuration on each
       physics engine with each of these session seeds.
     type: object
     additionalProperties: false
@@ -716,9 +716,9 @@ properties:
         default: [0, 1, 2, 3]
   panel:
     description: >
-      The panel of simulated experimenters and devices (sims.panel, analysis.panel;
+      The panel of simulated experimenters and devices (sims.studies.panel, analysis.studies.panel.verdicts;
       docs/panel.md): member 0 is the configuration itself, members 1 … M − 1 draw the parameters below
-      from optimised Latin hypercubes, the pilot's and then the rest's (sims.panel); each member runs every case with session seed = its number.
+      from optimised Latin hypercubes, the pilot's and then the rest's (sims.studies.panel); each member runs every case with session seed = its number.
     type: object
     additionalProperties: false
     required: [members, pilot_members, seed, keep_logs, parameters]
@@ -734,7 +734,7 @@ properties:
           The pilot's size, member 0 included: members 1 … pilot_members − 1 are one optimised
           Latin hypercube (seed), the members after them a second one (seed + 1), so that growing
           the panel past its pilot keeps the pilot's members and their committed outcomes; the
-          power table's effects and members needed are the pilot's (analysis.power). A panel
+          power table's effects and members needed are the pilot's (analysis.studies.panel.power). A panel
           of fewer members than this is a pilot of its own.
         type: integer
         minimum: 1
@@ -742,7 +742,7 @@ properties:
         default: 12
       max_members:
         description: >
-          The cap of the panel's power table (tables/panel_power.csv, analysis.power): the
+          The cap of the panel's power table (tables/panel_power.csv, analysis.studies.panel.power): the
           members each claim's paired test needs for 80 % power at its own p threshold, with the
           pilot (pilot_members) as the pilot, are reported up to this number and as "> max_members" above it.
         type: integer
@@ -760,7 +760,7 @@ properties:
         default: false
       parameters:
         description: >
-          The drawn parameters (names in sims.panel.PARAMETERS, unit in each name; ratios and
+          The drawn parameters (names in sims.studies.panel.PARAMETERS, unit in each name; ratios and
           factors dimensionless), each uniform on [low, high], or log-uniform with scale log.
         type: object
         propertyNames:

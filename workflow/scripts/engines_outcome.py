@@ -4,7 +4,7 @@ import json
 
 import pandas as pd
 
-from analysis.engines import outcome, session_means
+from analysis.studies.engines import outcome, session_means
 from sims.files import start_job, write_text
 from sims.numerics import record
 

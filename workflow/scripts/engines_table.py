@@ -2,7 +2,7 @@
 
 import pandas as pd
 
-from analysis.engines import claims_table, peaks_table, read_outcomes
+from analysis.studies.engines import claims_table, peaks_table, read_outcomes
 from sims.files import start_job, write_csv
 
 start_job(snakemake.log[0])

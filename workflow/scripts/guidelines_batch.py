@@ -5,7 +5,7 @@ from pathlib import Path
 
 import yaml
 
-from analysis.sweep import batch_table
+from analysis.studies.guidelines.sweep import batch_table
 from sims.files import start_job, write_csv
 from sims.numerics import record
 

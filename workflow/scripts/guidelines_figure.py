@@ -2,7 +2,7 @@
 
 from analysis.figures import guidelines as fig
 from sims.files import start_job
-from sims.guidelines import reference_values
+from sims.studies.guidelines import reference_values
 
 start_job(snakemake.log[0])
 draw = {

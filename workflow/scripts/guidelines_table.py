@@ -2,9 +2,14 @@
 
 import pandas as pd
 
-from analysis.guidelines import guidelines_table, point_summary, saw_claims, saw_ttests
+from analysis.studies.guidelines.tables import (
+    guidelines_table,
+    point_summary,
+    saw_claims,
+    saw_ttests,
+)
 from sims.files import start_job, write_csv
-from sims.guidelines import reference_values
+from sims.studies.guidelines import reference_values
 
 start_job(snakemake.log[0])
 rows = pd.concat([pd.read_csv(p) for p in snakemake.input.batches], ignore_index=True)

@@ -1,8 +1,8 @@
 """Snakemake script of rule panel_dependence_validation."""
 
-from analysis.dependence_validation import validation_table
+from analysis.studies.panel.dependence_validation import validation_table
 from sims.files import start_job, write_csv
-from sims.panel import PARAMETERS
+from sims.studies.panel import PARAMETERS
 
 start_job(snakemake.log[0])
 devices = {name: p.device for name, p in PARAMETERS.items()}

@@ -2,7 +2,7 @@
 
 from sims.files import start_job
 from sims.numerics import record
-from sims.panel import outcome_from_tables, write_outcome
+from sims.studies.panel import outcome_from_tables, write_outcome
 
 start_job(snakemake.log[0])
 member = int(snakemake.wildcards.member)

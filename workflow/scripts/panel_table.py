@@ -1,11 +1,11 @@
 """Snakemake script of rule panel_table."""
 
-from analysis.dependence import deciding, dependence, written
-from analysis.panel import correlations, members_table, panel_claims, read_outcomes
-from analysis.power import panel_power
+from analysis.studies.panel.dependence import deciding, dependence, written
+from analysis.studies.panel.power import panel_power
+from analysis.studies.panel.verdicts import correlations, members_table, panel_claims, read_outcomes
 from sims.files import start_job, write_csv
-from sims.panel import PARAMETERS, members_frame
 from sims.studies import read_outcome
+from sims.studies.panel import PARAMETERS, members_frame
 
 start_job(snakemake.log[0])
 outcomes = [read_outcome(p) for p in snakemake.input.outcomes]

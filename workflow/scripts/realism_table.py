@@ -1,6 +1,6 @@
 """Snakemake script of rule realism_table."""
 
-from analysis.realism import realism_table
+from analysis.studies.realism import realism_table
 from sims.files import start_job, write_csv
 
 start_job(snakemake.log[0])

@@ -3,8 +3,8 @@
 The paper's Sec. 7 asks for "guidelines for the choice of the parameters in the new compensator";
 Sec. 4.2 leaves the encoder-triggered saw-wave dither of [12] for future study. Both are answered
 here by *batches* of sessions: a batch is one sweep (:data:`SWEEPS`) on one setup and one member of
-the panel (member 0 is the reference configuration, sims.panel), run in memory and reduced to its
-per-window (Sec. 5) or per-movement (Sec. 6.2) table by the analysis; no log is written.
+the panel (member 0 is the reference configuration, sims.studies.panel), run in memory and reduced
+to its per-window (Sec. 5) or per-movement (Sec. 6.2) table by the analysis; no log is written.
 
 A sweep names its experiment, its cases and its axes, each axis a design parameter of
 :data:`DESIGN` whose values come from the config (``guidelines.grids`` for member 0's maps,

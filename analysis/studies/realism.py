@@ -1,4 +1,4 @@
-"""How the claims' verdicts move with the plants' realism knobs (:mod:`sims.realism`).
+"""How the claims' verdicts move with the plants' realism knobs (:mod:`sims.studies.realism`).
 
 Every variant is a full run of the claims (``results/realism/<variant>/claims.csv``); this module
 joins them: one row per claim and variant with its verdict and measured figure, and whether the

@@ -1,5 +1,5 @@
 """The guidelines and the saw-wave comparison read from the sweeps' rows (the sweeps are
-:mod:`sims.guidelines`, their rows :mod:`analysis.sweep`).
+:mod:`sims.studies.guidelines`, their rows :mod:`analysis.studies.guidelines.sweep`).
 
 - **point**: one session of a batch; its summary is the mean of its windows' (Sec. 5) or
   movements' (Sec. 6.2) values; **share at rest**: the share of its holds whose end-effector comes
@@ -9,7 +9,8 @@
   parameter on the curves over the panel.
 
 The unit of replication over the panel is the member: a panel statement is a paired test over
-members' point summaries (:func:`analysis.panel.paired_p`), never over one session's windows.
+members' point summaries (:func:`analysis.studies.panel.verdicts.paired_p`), never over one
+session's windows.
 """
 
 from __future__ import annotations
@@ -20,8 +21,8 @@ from collections.abc import Mapping, Sequence
 import numpy as np
 import pandas as pd
 
-from analysis.panel import paired_p, wilson_interval
 from analysis.stats import compare
+from analysis.studies.panel.verdicts import paired_p, wilson_interval
 
 __all__ = [
     "FEW_COUNTS",
@@ -82,7 +83,7 @@ FEW_COUNTS = (1.0, 5.0)
 
 def _curve(summary: pd.DataFrame, sweep: str, setup: str, metric: str) -> pd.DataFrame:
     """Members × values of one curve sweep's metric (NaN where a point was lost)."""
-    from sims.guidelines import SWEEPS
+    from sims.studies.guidelines import SWEEPS
 
     axis = SWEEPS[sweep].axes[0]
     rows = summary[(summary["sweep"] == sweep) & (summary["setup"] == setup)]
@@ -91,7 +92,7 @@ def _curve(summary: pd.DataFrame, sweep: str, setup: str, metric: str) -> pd.Dat
 
 def _lost(summary: pd.DataFrame, sweep: str, setup: str) -> str:
     """Which values of a curve lost which members' sessions."""
-    from sims.guidelines import SWEEPS
+    from sims.studies.guidelines import SWEEPS
 
     axis = SWEEPS[sweep].axes[0]
     rows = summary[(summary["sweep"] == sweep) & (summary["setup"] == setup)]

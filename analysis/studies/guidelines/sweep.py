@@ -1,5 +1,5 @@
-"""One batch of the guidelines' sweeps (:mod:`sims.guidelines`) run in memory and reduced to its
-rows: the per-window (Sec. 5, :mod:`analysis.peaks`) or per-movement (Sec. 6.2,
+"""One batch of the guidelines' sweeps (:mod:`sims.studies.guidelines`) run in memory and reduced to
+its rows: the per-window (Sec. 5, :mod:`analysis.peaks`) or per-movement (Sec. 6.2,
 :mod:`analysis.hold`) metrics of each point's session, with two more:
 
 - **static switches (1/s)**: how often the compensator's model changes between its static and its
@@ -10,8 +10,8 @@ rows: the per-window (Sec. 5, :mod:`analysis.peaks`) or per-movement (Sec. 6.2,
   oscillation of a few encoder counts".
 
 No log is written: a batch's sessions are read by nobody else, and 220 batches of logs would take
-tens of GB. This module is kept apart from :mod:`analysis.guidelines` (the tables read from the
-batches) so that editing those reruns no session.
+tens of GB. This module is kept apart from :mod:`analysis.studies.guidelines.tables` (the tables
+read from the batches) so that editing those reruns no session.
 """
 
 from __future__ import annotations
@@ -104,15 +104,15 @@ def batch_table(
     friction_file: str | None,
     progress: Callable[[str], None] = lambda _: None,
 ) -> pd.DataFrame:
-    """Run every point of one batch (:mod:`sims.guidelines`) in memory and return its rows: the
-    member, sweep, point index, the axes' values, ``status`` (``ok`` or why the session was lost)
-    and the session's per-window or per-movement metrics."""
+    """Run every point of one batch (:mod:`sims.studies.guidelines`) in memory and return its rows:
+    the member, sweep, point index, the axes' values, ``status`` (``ok`` or why the session was
+    lost) and the session's per-window or per-movement metrics."""
     from sims.experiment import run
-    from sims.guidelines import SWEEPS, batch_points, point_config
     from sims.regime import RegimeError
+    from sims.studies.guidelines import SWEEPS, batch_points, point_config
 
     s = SWEEPS[sweep]
-    seed = member  # member k's sessions use seed k (sims.panel)
+    seed = member  # member k's sessions use seed k (sims.studies.panel)
     frames = []
     points = batch_points(config["guidelines"], sweep, member)
     for i, point in enumerate(points):

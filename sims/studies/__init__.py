@@ -3,20 +3,20 @@
 A **configuration** is a complete config that the workflow's rules (identify, ramp, simulate,
 peaks, hold metrics, stats, claims) run as they run the reference one. Its **id** is a path
 below the results root: ``""`` for the reference configuration (the paper-style run, today's
-paths), ``panel/m07`` for panel member 7 (:mod:`sims.panel`), ``realism/stiction`` for a realism
-variant (:mod:`sims.realism`). The workflow's wildcard ``root`` is ``<results_dir>`` or
-``<results_dir>/<id>``, and a rule's parameters are read from :func:`configurations`' entry for
+paths), ``panel/m07`` for panel member 7 (:mod:`sims.studies.panel`), ``realism/stiction`` for a
+realism variant (:mod:`sims.studies.realism`). The workflow's wildcard ``root`` is ``<results_dir>``
+or ``<results_dir>/<id>``, and a rule's parameters are read from :func:`configurations`' entry for
 it: so a member's sessions are jobs of the one DAG, not a nested workflow.
 
 Which configurations alias the reference: panel member 0 and the realism variant ``all`` are
-the reference configuration itself (sims.panel, sims.realism), so their outcomes are read from
-the reference run instead of being simulated twice.
+the reference configuration itself (sims.studies.panel, sims.studies.realism), so their outcomes are
+read from the reference run instead of being simulated twice.
 
-The **engines** study (:mod:`sims.engine_study`) runs the reference configuration on each physics
+The **engines** study (:mod:`sims.studies.engines`) runs the reference configuration on each physics
 engine with several seeds, ids ``engines/<engine>/s<seed>``; the one with the reference's engine
-and seed is the reference itself (:func:`sims.engine_study.alias`).
+and seed is the reference itself (:func:`sims.studies.engines.alias`).
 
-The guidelines' **batches** (:mod:`sims.guidelines`: one sweep on one setup and member, its
+The guidelines' **batches** (:mod:`sims.studies.guidelines`: one sweep on one setup and member, its
 points' sessions run in memory in one job and reduced to rows) are the third study: their ids
 ``guidelines/m<k>/<setup>_<sweep>`` (:func:`guideline_ids`) name committed outcomes that CI
 samples like the others, but a batch is not a configuration of the paper's rules (its hundreds
@@ -35,11 +35,11 @@ import json
 import re
 from collections.abc import Mapping
 
-from sims.engine_study import alias, engine_config, engine_ids
-from sims.engine_study import id_pattern as engine_id_pattern
 from sims.errors import UserError
-from sims.panel import draw_members, member_config
-from sims.realism import VARIANTS, variant_config
+from sims.studies.engines import alias, engine_config, engine_ids
+from sims.studies.engines import id_pattern as engine_id_pattern
+from sims.studies.panel import draw_members, member_config
+from sims.studies.realism import VARIANTS, variant_config
 
 __all__ = [
     "ALIASES",
@@ -66,7 +66,7 @@ __all__ = [
 #: The studies whose configurations run through the paper's rules.
 STUDIES = ("panel", "realism", "engines")
 #: Configurations equal to the reference one: their outcome is the reference's (and the engines
-#: study's :func:`sims.engine_study.alias`, which depends on the config).
+#: study's :func:`sims.studies.engines.alias`, which depends on the config).
 ALIASES = ("panel/m00", "realism/all")
 
 
@@ -75,7 +75,8 @@ def check_workflow_config(config: dict) -> None:
     the schema and the keys' relations (:func:`sims.config.validate`, after reading the numbers
     Snakemake's ``--config`` passes as strings, and integral floats where integers are asked
     for as those integers), the panel's ranges and members
-    (:func:`sims.panel.check_panel`) and the guidelines (:func:`sims.guidelines.check_guidelines`).
+    (:func:`sims.studies.panel.check_panel`) and the guidelines
+    (:func:`sims.studies.guidelines.check_guidelines`).
 
     Raises
     ------
@@ -83,8 +84,8 @@ def check_workflow_config(config: dict) -> None:
         Naming the key, the value and what is allowed.
     """
     from sims.config import coerce_cli_values, coerce_integers, validate
-    from sims.guidelines import check_guidelines
-    from sims.panel import check_panel
+    from sims.studies.guidelines import check_guidelines
+    from sims.studies.panel import check_panel
 
     validate(coerce_integers(coerce_cli_values(config)), workflow=True)
     check_panel(config)
@@ -166,15 +167,15 @@ def outcome_path(config_id: str) -> str:
 
 def guideline_ids(config: Mapping) -> list[str]:
     """The guidelines' batches as ids ``guidelines/m<k>/<setup>_<sweep>``: a batch (one sweep on
-    one setup and member, :func:`sims.guidelines.batch_ids`) runs its points' sessions in memory
-    in one job, and its rows are its committed outcome."""
-    from sims.guidelines import batch_ids
+    one setup and member, :func:`sims.studies.guidelines.batch_ids`) runs its points' sessions in
+    memory in one job, and its rows are its committed outcome."""
+    from sims.studies.guidelines import batch_ids
 
     return [f"guidelines/m{m}/{setup}_{sweep}" for m, setup, sweep in batch_ids(config)]
 
 
-#: The keys a committed JSON outcome has, by study (sims.panel.outcome_from_tables,
-#: analysis.engines.outcome).
+#: The keys a committed JSON outcome has, by study (sims.studies.panel.outcome_from_tables,
+#: analysis.studies.engines.outcome).
 OUTCOME_KEYS = {
     "panel": ("member", "status", "lost", "verdicts", "quantities"),
     "engines": ("engine", "seed", "verdicts", "sessions"),

@@ -1,13 +1,13 @@
 """How many panel members each claim needs: the power of the panel's paired test, from a pilot.
 
 The panel tests each of a claim's inequalities ``low < high`` by a two-sided paired t-test over
-the members' values (:mod:`analysis.panel`). From a pilot panel (the committed members), the
-standardised effect of an inequality is d_z = mean(high − low) / sd(high − low) over the members;
-the members a paired test needs to detect d_z at the claim's own p threshold with a given power
-follow from the noncentral t distribution (:func:`members_needed`). A claim *holds* only if every
-inequality passes, so the claim needs the largest of its inequalities' numbers when the pilot
-points the claimed way; it *does not hold* once one inequality goes significantly the other way,
-so it needs the smallest of those when the pilot points against it (:func:`power_table`).
+the members' values (:mod:`analysis.studies.panel.verdicts`). From a pilot panel (the committed
+members), the standardised effect of an inequality is d_z = mean(high − low) / sd(high − low) over
+the members; the members a paired test needs to detect d_z at the claim's own p threshold with a
+given power follow from the noncentral t distribution (:func:`members_needed`). A claim *holds* only
+if every inequality passes, so the claim needs the largest of its inequalities' numbers when the
+pilot points the claimed way; it *does not hold* once one inequality goes significantly the other
+way, so it needs the smallest of those when the pilot points against it (:func:`power_table`).
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import pandas as pd
 from scipy import stats
 
 from analysis.claims import CLAIMS, LOST
-from analysis.panel import wilson_interval
+from analysis.studies.panel.verdicts import wilson_interval
 
 __all__ = [
     "POWER",
@@ -164,7 +164,8 @@ def robustness(row: Mapping, deciding: str) -> str:
     verdict holds or does not hold), ``split`` (members' own verdicts differ) with the drawn
     unknowns that decide it named (or none found), or ``undecided``; for the last two, the
     members the pilot's effect needs and what the panel's members rule out (``row``: a
-    :func:`panel_power` row; ``deciding``: :func:`analysis.dependence.deciding`'s text)."""
+    :func:`panel_power` row; ``deciding``: :func:`analysis.studies.panel.dependence.deciding`'s
+    text)."""
     verdict, n, k = row["panel_verdict"], int(row["members"]), int(row["holds"])
     if row["decided"]:
         return f"decided: {verdict}"
@@ -205,15 +206,15 @@ def panel_power(
     then, for the same inequality, the whole panel's effect and each claim's verdict and
     :func:`robustness` at its final size.
 
-    ``verdicts`` and ``quantities`` of every member (:func:`analysis.panel.read_outcomes`; a member
-    that lost a claim's device is left out of that claim, as the panel's test leaves it out),
-    ``claims`` (:func:`analysis.panel.panel_claims` of every member), ``deciding`` (per claim
-    the unknowns that decide it). Columns: id, inequality, pilot_direction, pilot_members,
-    pilot_mean_difference, pilot_d_z, members_needed, pilot_verdict, members, holds,
-    mean_difference, d_z, panel_verdict, p_paired_t, decided, d_z_detectable (the smallest d_z
-    the final members detect with 80 % power), robustness; in the claims' order.
+    ``verdicts`` and ``quantities`` of every member (:func:`.verdicts.read_outcomes`; a member that
+    lost a claim's device is left out of that claim, as the panel's test leaves it out), ``claims``
+    (:func:`.verdicts.panel_claims` of every member), ``deciding`` (per claim the unknowns that
+    decide it). Columns: id, inequality, pilot_direction, pilot_members, pilot_mean_difference,
+    pilot_d_z, members_needed, pilot_verdict, members, holds, mean_difference, d_z, panel_verdict,
+    p_paired_t, decided, d_z_detectable (the smallest d_z the final members detect with 80 % power),
+    robustness; in the claims' order.
     """
-    from analysis.panel import panel_claims
+    from analysis.studies.panel.verdicts import panel_claims
 
     pv = verdicts[verdicts["member"] < pilot_members]
     pq = quantities[quantities["member"] < pilot_members]

@@ -1,7 +1,7 @@
-"""The dependence method (:mod:`analysis.dependence`) on synthetic members with known answers: a
-monotone effect, a |x − x0| effect, an interaction of two unknowns, pure noise, on the panel's own
-design; how often each is recovered and the false reports, beside Spearman's ρ and Chatterjee's ξ
-(``results/tables/panel_dependence_validation.csv``)."""
+"""The dependence method (:mod:`analysis.studies.panel.dependence`) on synthetic members with known
+answers: a monotone effect, a |x − x0| effect, an interaction of two unknowns, pure noise, on the
+panel's own design; how often each is recovered and the false reports, beside Spearman's ρ and
+Chatterjee's ξ (``results/tables/panel_dependence_validation.csv``)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from analysis.dependence import (
+from analysis.studies.panel.dependence import (
     FDR,
     P_SHAPE,
     bh_adjusted,

@@ -2,7 +2,8 @@
 members' margins, with the false discovery rate controlled over claims × parameters.
 
 The method (chosen, and validated on synthetic members with known answers by
-:mod:`analysis.dependence_validation`, ``results/tables/panel_dependence_validation.csv``):
+:mod:`analysis.studies.panel.dependence_validation`,
+``results/tables/panel_dependence_validation.csv``):
 
 - **One parameter** (a *main* test per claim and parameter): the rank regression
   ``rank(margin) = b0 + b1 z + b2 (z² − mean z²)``, z the parameter's rank scaled to (−1, 1),
@@ -15,8 +16,8 @@ The method (chosen, and validated on synthetic members with known answers by
 - **Multiplicity**: Benjamini–Hochberg at :data:`FDR` over the whole family: every claim × every
   parameter (main) and every claim × every pair (interaction), those that cannot act included — a
   parameter of the other setup cannot act on a setup's claim
-  (:attr:`sims.panel.Parameter.device`), nor can a pair with such a parameter; they stay in the
-  family as the **negative control** (a report among them is a false one) and are never named as
+  (:attr:`sims.studies.panel.Parameter.device`), nor can a pair with such a parameter; they stay in
+  the family as the **negative control** (a report among them is a false one) and are never named as
   deciding.
 
 Why this and not the alternatives (the validation's figures are in docs/panel.md): Spearman's
@@ -39,7 +40,7 @@ import numpy as np
 import pandas as pd
 from scipy import stats
 
-from analysis.panel import claim_setup, margins
+from analysis.studies.panel.verdicts import claim_setup, margins
 
 __all__ = [
     "FDR",

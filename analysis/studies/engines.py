@@ -1,4 +1,4 @@
-"""What changes with the physics engine (:mod:`sims.engine_study`): verdicts and peak forces.
+"""What changes with the physics engine (:mod:`sims.studies.engines`): verdicts and peak forces.
 
 Each configuration ``engines/<engine>/s<seed>`` is the paper-style run on one engine with one
 session seed; its **outcome** (:func:`outcome`) is its claims' verdicts and, per setup,
