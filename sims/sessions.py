@@ -23,8 +23,9 @@ from sims.params import (
     gravity_model_mass_error,
     plant_params,
 )
+from sims.plants import plant_class
 from sims.plants.base import Plant
-from sims.plants.engines import DEFAULT_ENGINE, plant_class
+from sims.plants.engines import DEFAULT_ENGINE
 from sims.plants.setup_a import SetupAParams
 from sims.plants.setup_b import SetupBParams
 from sims.sensor import ForceSensor

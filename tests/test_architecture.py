@@ -185,3 +185,22 @@ def test_what_a_run_digests_imports_no_study(package):
         if inside(imported, (studies,)) or (imported == package and name == "studies")
     ]
     assert offenders == []
+
+
+#: The plants' engine adapters and the module that picks one: the only plant modules that may
+#: import an engine.
+ENGINE_MODULES = {"sims.plants.bullet_engine", "sims.plants.mujoco_engine", "sims.plants.engines"}
+
+
+def test_the_plant_models_import_no_engine():
+    """Each setup's model (springs, friction bounds, load shares, truth, advance) is
+    engine-neutral: only the adapters talk to PyBullet or MuJoCo."""
+    engines = ("pybullet", "mujoco", *ENGINE_MODULES - {"sims.plants.engines"})
+    offenders = [
+        f"{m}: {imported}"
+        for m, path in _sources("sims/plants").items()
+        if m not in ENGINE_MODULES
+        for imported, _ in _imports(path)
+        if any(imported == e or imported.startswith(e + ".") for e in engines)
+    ]
+    assert offenders == []

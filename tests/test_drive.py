@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from sims.config import ConfigError, load
 from sims.params import setup_b_params
+from sims.plants import plant_class
 from sims.plants.drive import DriveStiffness
-from sims.plants.engines import plant_class
 
 POSE = [0.0, 0.8, 1.5]
 
@@ -85,7 +85,7 @@ def test_the_plants_spring_follows_the_curve_in_each_segment(torque_nm, engine):
         plant.reset(POSE, [POSE[0] + twist, *POSE[1:]])
         assert plant.spring_torque_nm()[0] == pytest.approx(torque_nm, rel=1e-12)
         plant.advance([0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
-        rotor_velocity = plant._state[3][1]
+        rotor_velocity = plant.motor_velocities_rad_per_s()[0]
         expected = -torque_nm * params.control_period_s / params.reflected_inertia_kg_m2[0]
         assert rotor_velocity == pytest.approx(expected, rel=1e-9)
     finally:

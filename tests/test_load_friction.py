@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from sims.config import ConfigError, load
 from sims.params import setup_b_params
-from sims.plants.engines import plant_class
+from sims.plants import plant_class
 from sims.plants.friction import AxisFriction, LoadFriction
 
 POSE = [0.0, 0.8, 1.5]

@@ -14,8 +14,8 @@ from hypothesis import strategies as st
 from sims.config import ConfigError, load
 from sims.controller import ArmModel
 from sims.params import setup_a_params, setup_b_params
+from sims.plants import plant_class
 from sims.plants.base import ActuationDelay
-from sims.plants.engines import plant_class
 from sims.plants.friction import AxisFriction
 from sims.plants.setup_a import SetupA
 from sims.plants.setup_b import SetupB

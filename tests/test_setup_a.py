@@ -14,7 +14,7 @@ from sims.config import ConfigError, load
 from sims.experiment import run, run_to_file
 from sims.log import TOPICS, message_class, read_log
 from sims.params import setup_a_params
-from sims.plants.engines import plant_class
+from sims.plants import plant_class
 
 
 @pytest.fixture(scope="module")

@@ -11,8 +11,9 @@ from sims.config import load
 from sims.controller import ArmModel
 from sims.experiment import run, run_to_file
 from sims.params import setup_b_params
-from sims.plants.engines import plant_class
-from sims.plants.setup_b import LINK_JOINTS, SetupB
+from sims.plants import plant_class
+from sims.plants.bullet_engine import LINK_JOINTS
+from sims.plants.setup_b import SetupB
 
 POSE = [0.0, 0.8, 1.5]  # rad: elbow up, the experiment's posture
 
@@ -119,7 +120,7 @@ def test_reflected_inertia_and_links(params):
         import pybullet as pb
 
         for joint, expected in zip((4, 5, 6), params.reflected_inertia_kg_m2, strict=True):
-            inertia = pb.getDynamicsInfo(plant.body, joint, physicsClientId=plant.client)[2]
+            inertia = pb.getDynamicsInfo(plant.arm.body, joint, physicsClientId=plant.arm.client)[2]
             assert inertia[2] == pytest.approx(expected)  # N² J_m about the spin axis, loaded
         assert LINK_JOINTS == (0, 1, 2)
         model = ArmModel(params)

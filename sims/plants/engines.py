@@ -7,36 +7,47 @@ experimenter, log and analysis are the same on both.
 
 from __future__ import annotations
 
-__all__ = ["DEFAULT_ENGINE", "ENGINES", "plant_class"]
+__all__ = ["DEFAULT_ENGINE", "ENGINES", "arm_adapter", "check_engine", "stage_adapter"]
 
 #: The engines, the default first.
 ENGINES = ("pybullet", "mujoco")
 DEFAULT_ENGINE = "pybullet"
 
 
-def plant_class(setup: str, engine: str = DEFAULT_ENGINE) -> type:
-    """The plant class of ``setup`` ("A" or "B") on ``engine``.
+def check_engine(engine: str) -> None:
+    """:class:`~sims.config.ConfigError` unless ``engine`` is one of :data:`ENGINES` and can run
+    here (MuJoCo installed)."""
+    if engine not in ENGINES:
+        from sims.config import ConfigError
 
-    Raises
-    ------
-    sims.config.ConfigError
-        For an engine that is not one of :data:`ENGINES`, or MuJoCo not installed.
-    """
-    if engine == "pybullet":
-        from sims.plants.setup_a import SetupA
-        from sims.plants.setup_b import SetupB
-
-        return SetupA if setup == "A" else SetupB
+        raise ConfigError(
+            f"config key engine: {engine!r} is not allowed: choose one of {', '.join(ENGINES)}"
+        )
     if engine == "mujoco":
         from sims.plants.mujoco_engine import require
 
         require()
-        from sims.plants.setup_a_mujoco import SetupAMuJoCo
-        from sims.plants.setup_b_mujoco import SetupBMuJoCo
 
-        return SetupAMuJoCo if setup == "A" else SetupBMuJoCo
-    from sims.config import ConfigError
 
-    raise ConfigError(
-        f"config key engine: {engine!r} is not allowed: choose one of {', '.join(ENGINES)}"
-    )
+def stage_adapter(engine: str) -> type:
+    """Setup A's engine adapter on ``engine`` (:class:`~sims.plants.bullet_engine.BulletStage`)."""
+    check_engine(engine)
+    if engine == "mujoco":
+        from sims.plants.mujoco_engine import MuJoCoStage
+
+        return MuJoCoStage
+    from sims.plants.bullet_engine import BulletStage
+
+    return BulletStage
+
+
+def arm_adapter(engine: str) -> type:
+    """Setup B's engine adapter on ``engine`` (:class:`~sims.plants.bullet_engine.BulletArm`)."""
+    check_engine(engine)
+    if engine == "mujoco":
+        from sims.plants.mujoco_engine import MuJoCoArm
+
+        return MuJoCoArm
+    from sims.plants.bullet_engine import BulletArm
+
+    return BulletArm

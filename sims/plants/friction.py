@@ -30,7 +30,7 @@ from typing import NamedTuple
 from sims.compensator import FrictionLaw, PiecewiseLinear
 from sims.config import ConfigError
 
-__all__ = ["AxisFriction", "LoadFriction", "StribeckTerms", "check_stiction"]
+__all__ = ["AxisFriction", "LoadFriction", "StribeckTerms", "check_stiction", "stribeck_bound"]
 
 
 def check_stiction(
@@ -58,8 +58,8 @@ def check_stiction(
 
 
 class StribeckTerms(NamedTuple):
-    """The constants of :meth:`AxisFriction.limit_and_bias`, for a plant's substep loop to inline:
-    F_p(v) = positive + rise_positive · g, F_n(v) likewise, g = exp(−(v/stribeck_velocity)²).
+    """The constants of an axis' friction bound (:func:`stribeck_bound`, computed once a friction
+    is set): F_p(v) = positive + rise_positive · g, F_n(v) likewise, g = exp(−(v/v_s)²).
     Without stiction the rises are 0 and the velocity is ∞ (g = 1), so that the same arithmetic
     gives the constant levels, bit for bit."""
 
@@ -68,6 +68,18 @@ class StribeckTerms(NamedTuple):
     negative: float
     rise_negative: float
     stribeck_velocity: float
+
+
+def stribeck_bound(
+    terms: StribeckTerms, v: float, kinetic: float = 0.0, static: float = 0.0
+) -> tuple[float, float]:
+    """The velocity motor's force limit and the bias at velocity ``v`` (module docstring), with
+    the load shares ``kinetic`` and ``static`` (the latter falling with the Stribeck factor):
+    the one place the plants compute their friction bound (every engine, every setup)."""
+    positive, rise_positive, negative, rise_negative, stribeck_velocity = terms
+    g = math.exp(-((v / stribeck_velocity) ** 2))
+    high, low = positive + rise_positive * g, negative + rise_negative * g
+    return (high + low) / 2 + kinetic + g * static, (high - low) / 2
 
 
 @dataclass(frozen=True)
@@ -124,14 +136,7 @@ class AxisFriction:
         limit of either direction, so they leave the bias alone.
         """
         kinetic, static = load
-        if self.has_stiction or static:
-            vs = self.stribeck_velocity or math.inf  # no stiction and no v_s: the share never falls
-            g = math.exp(-((v / vs) ** 2))
-            fp = self.positive + (self.static_positive - self.positive) * g
-            fn = self.negative + (self.static_negative - self.negative) * g
-            return (fp + fn) / 2 + kinetic + g * static, (fp - fn) / 2
-        fp, fn = self.positive, self.negative
-        return (fp + fn) / 2 + kinetic, (fp - fn) / 2
+        return stribeck_bound(self.terms(falling_load=bool(static)), v, kinetic, static)
 
     def terms(self, falling_load: bool = False) -> StribeckTerms:
         """The constants that :meth:`limit_and_bias` computes with (:class:`StribeckTerms`);

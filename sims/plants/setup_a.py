@@ -1,14 +1,17 @@
 """Setup A (Sec. 2, Fig. 2): a servomotor driving a ball-screw end-effector through a timing belt.
 
-Two bodies on prismatic joints in PyBullet (``setup_a.urdf`` in ``models/``): the motor side (the
-rotor's inertia reflected through the screw, m = J (2π/lead)²) and the end-effector (carriage, nut,
-screw, sensor and grip). The belt is a spring-damper between them, applied every physics step.
-Friction sits on the end-effector side and is realised by the engine (:mod:`sims.plants.friction`):
-a velocity motor held at 0 whose force limit follows the Stribeck curve from the breakaway level
-to the Coulomb level, a bias force that makes the levels differ per direction (F_p ≠ F_n, Fig. 4a),
-and the joint damping c (the straight Φ of Fig. 4a). The stage is horizontal: gravity acts across
-the screw. The actuator's force reaches the motor ``actuation_delay_ticks`` control periods after
-the controller computed it (servo amplifier and bus).
+Two bodies on prismatic joints (``setup_a.urdf`` in ``models/``, which every engine reads): the
+motor side (the rotor's inertia reflected through the screw, m = J (2π/lead)²) and the end-effector
+(carriage, nut, screw, sensor and grip). The belt is a spring-damper between them, applied every
+physics step. Friction sits on the end-effector side and is realised by the engine
+(:mod:`sims.plants.friction`): a constraint that holds the end-effector (Bullet's velocity motor
+held at 0, MuJoCo's ``frictionloss``) whose force limit follows the Stribeck curve from the
+breakaway level to the Coulomb level, a bias force that makes the levels differ per direction
+(F_p ≠ F_n, Fig. 4a), and the joint damping c (the straight Φ of Fig. 4a). The stage is
+horizontal: gravity acts across the screw. The actuator's force reaches the motor
+``actuation_delay_ticks`` control periods after the controller computed it (servo amplifier and
+bus). The engine's part — the bodies, their stepping — is an adapter
+(:mod:`sims.plants.bullet_engine`, :mod:`sims.plants.mujoco_engine`).
 
 Positions are along the stage in m (positive: away from the motor), forces in N.
 """
@@ -17,17 +20,12 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from importlib import resources
-
-import pybullet as pb
 
 from sims.checks import require_positive
 from sims.compensator import FrictionLaw
 from sims.plants.base import ActuationDelay, Truth
-from sims.plants.friction import AxisFriction, check_stiction
+from sims.plants.friction import AxisFriction, check_stiction, stribeck_bound
 
-MOTOR_JOINT = 0
-END_EFFECTOR_JOINT = 1
 #: Standard gravity (m/s²). The stage is horizontal: gravity acts across the screw, so neither
 #: axis sees it (it is not a config key; Setup B's, which the arm does see, is).
 STANDARD_GRAVITY_M_PER_S2 = 9.81
@@ -129,7 +127,7 @@ class SetupAParams:
 
     @property
     def physics_time_step_s(self) -> float:
-        """The PyBullet step: the control period over the number of substeps."""
+        """The physics step: the control period over the number of substeps."""
         return self.control_period_s / self.physics_substeps
 
     def friction_laws(self) -> tuple[FrictionLaw]:
@@ -139,7 +137,8 @@ class SetupAParams:
 
 
 class SetupA:
-    """Setup A in its own PyBullet client (DIRECT mode).
+    """Setup A on a physics engine (:mod:`sims.plants.engines`): the belt, the friction bound and
+    the encoder here, the bodies and their stepping the engine adapter's.
 
     Parameters
     ----------
@@ -147,59 +146,34 @@ class SetupA:
         The plant's physical parameters.
     extra_end_effector_mass_kg
         Mass rigidly attached to the end-effector, e.g. the experimenter's hand.
+    engine
+        The physics engine (:data:`sims.plants.engines.ENGINES`).
     """
 
-    engine = "pybullet"
     n_joints = 1
+    n_axes = 1
 
-    def __init__(self, params: SetupAParams, extra_end_effector_mass_kg: float = 0.0) -> None:
+    def __init__(
+        self,
+        params: SetupAParams,
+        extra_end_effector_mass_kg: float = 0.0,
+        engine: str = "pybullet",
+    ) -> None:
+        from sims.plants.engines import stage_adapter
+
         self.params = params
-        self.client = pb.connect(pb.DIRECT)
-        cid = self.client
-        urdf = resources.files("sims.plants") / "models" / "setup_a.urdf"
-        with resources.as_file(urdf) as path:
-            self.body = pb.loadURDF(
-                str(path),
-                useFixedBase=True,
-                flags=pb.URDF_USE_INERTIA_FROM_FILE,
-                physicsClientId=cid,
-            )
-        pb.setTimeStep(params.physics_time_step_s, physicsClientId=cid)
-        # The stage frame: x along the screw, z up; the weight acts across the screw.
-        pb.setGravity(0.0, 0.0, -STANDARD_GRAVITY_M_PER_S2, physicsClientId=cid)
+        self.engine = engine
         self.end_effector_mass_kg = params.end_effector_mass_kg + extra_end_effector_mass_kg
-        for joint, mass in (
-            (MOTOR_JOINT, params.motor_mass_kg),
-            (END_EFFECTOR_JOINT, self.end_effector_mass_kg),
-        ):
-            # Zero PyBullet's default link damping (0.04) so that only the modelled damping acts.
-            pb.changeDynamics(
-                self.body,
-                joint,
-                mass=mass,
-                linearDamping=0.0,
-                angularDamping=0.0,
-                jointDamping=0.0,
-                physicsClientId=cid,
-            )
-        pb.changeDynamics(
-            self.body,
-            END_EFFECTOR_JOINT,
-            jointDamping=params.viscous_friction_n_s_per_m,
-            physicsClientId=cid,
-        )
-        # The motor side is torque driven: its default velocity motor is switched off.
-        pb.setJointMotorControl2(
-            self.body, MOTOR_JOINT, pb.VELOCITY_CONTROL, force=0.0, physicsClientId=cid
+        self.stage = stage_adapter(engine)(
+            params, self.end_effector_mass_kg, STANDARD_GRAVITY_M_PER_S2
         )
         self._kb = params.belt_stiffness_n_per_m
         self._cb = params.belt_damping_n_s_per_m
         self._res = params.encoder_resolution_m
-        self._joints = [MOTOR_JOINT, END_EFFECTOR_JOINT]
         self._substeps = params.physics_substeps
         self._delay = ActuationDelay(params.actuation_delay_ticks)
         self.set_friction(params.axis_friction())
-        self._state = self._read()
+        self._state = self.stage.state()
 
     # -- configuration -----------------------------------------------------------------------
     def set_friction(self, friction: AxisFriction) -> None:
@@ -208,119 +182,81 @@ class SetupA:
         self._terms = friction.terms()
         self._stiction = friction.has_stiction
         self._limit, self._bias = friction.limit_and_bias(0.0)
-        self._set_limit(self._limit)
+        self.stage.set_limit(self._limit)
 
     def set_coulomb_friction(self, coulomb_n: float) -> None:
         """Symmetric Coulomb friction at ``coulomb_n``, with no stiction (for tests)."""
         level, c = coulomb_n, self.params.viscous_friction_n_s_per_m
         self.set_friction(AxisFriction(level, level, level, level, 0.0, c))
 
-    def _set_limit(self, limit: float) -> None:
-        """The velocity motor held at 0 with this force limit."""
-        pb.setJointMotorControl2(
-            self.body,
-            END_EFFECTOR_JOINT,
-            pb.VELOCITY_CONTROL,
-            targetVelocity=0.0,
-            force=limit,
-            physicsClientId=self.client,
-        )
-
     def reset(self, motor_position_m: float = 0.0, end_effector_position_m: float = 0.0) -> None:
         """Place both bodies at rest."""
-        for joint, x in (
-            (MOTOR_JOINT, motor_position_m),
-            (END_EFFECTOR_JOINT, end_effector_position_m),
-        ):
-            pb.resetJointState(self.body, joint, x, 0.0, physicsClientId=self.client)
-        self._state = self._read()
+        self.stage.place(motor_position_m, end_effector_position_m)
+        self._state = self.stage.state()
         self._delay.clear()
 
     def close(self) -> None:
-        """Disconnect the physics client."""
-        pb.disconnect(physicsClientId=self.client)
+        """Release the engine's model."""
+        self.stage.close()
 
     # -- stepping ------------------------------------------------------------------------------
-    def _read(self) -> tuple:
-        return pb.getJointStates(self.body, self._joints, physicsClientId=self.client)
-
     def advance(self, actuator_force_n: float, end_effector_force_n: float) -> None:
-        """Hold both forces for one control period (zero-order hold), the belt updated each step.
+        """Hold both forces for one control period (zero-order hold), the belt and the friction
+        bound updated each physics step.
 
         ``actuator_force_n`` acts on the motor side, ``end_effector_force_n`` (e.g. the hand's) on
         the end-effector.
         """
-        body, cid, joints = self.body, self.client, self._joints
-        kb, cb = self._kb, self._cb
-        get, setm, step, torque = (
-            pb.getJointStates,
-            pb.setJointMotorControlArray,
-            pb.stepSimulation,
-            pb.TORQUE_CONTROL,
-        )
-        stiction, bias, last, exp = self._stiction, self._bias, self._limit, math.exp
-        # AxisFriction.limit_and_bias inlined: the same arithmetic in the same order, so the
-        # same bits (tests/test_realism.py checks it)
-        fp0, rise_p, fn0, rise_n, vs = self._terms
-        s = self._state
+        stage, kb, cb, terms = self.stage, self._kb, self._cb, self._terms
+        stiction, bias, last = self._stiction, self._bias, self._limit
+        xm, vm, xe, ve = self._state
         for _ in range(self._substeps):
-            (xm, vm, _, _), (xe, ve, _, _) = s
             if stiction:
-                g = exp(-((ve / vs) ** 2))
-                hi, lo = fp0 + rise_p * g, fn0 + rise_n * g
-                limit, bias = (hi + lo) / 2, (hi - lo) / 2
+                limit, bias = stribeck_bound(terms, ve)
                 if limit != last:
-                    self._set_limit(limit)
+                    stage.set_limit(limit)
                     last = limit
             belt = kb * (xm - xe) + cb * (vm - ve)
-            setm(
-                body,
-                joints,
-                torque,
-                forces=(actuator_force_n - belt, belt + end_effector_force_n - bias),
-                physicsClientId=cid,
-            )
-            step(physicsClientId=cid)
-            s = get(body, joints, physicsClientId=cid)
-        self._state = s
+            xm, vm, xe, ve = stage.step(actuator_force_n - belt, belt + end_effector_force_n - bias)
+        self._state = xm, vm, xe, ve
         self._bias = bias
         self._limit = last
 
     # -- accessors (of the state at the current control tick) -----------------------------------
     def motor_position_m(self) -> float:
         """The motor side's position (the rotor angle in stage units)."""
-        return self._state[0][0]
+        return self._state[0]
 
     def motor_velocity_m_per_s(self) -> float:
         """The motor side's velocity."""
-        return self._state[0][1]
+        return self._state[1]
 
     def encoder_m(self) -> float:
         """What the controller sees: the motor position quantised to whole counts (floor)."""
-        return math.floor(self._state[0][0] / self._res) * self._res
+        return math.floor(self._state[0] / self._res) * self._res
 
     def end_effector_position_m(self) -> float:
         """The end-effector's position."""
-        return self._state[1][0]
+        return self._state[2]
 
     def end_effector_velocity_m_per_s(self) -> float:
         """The end-effector's velocity."""
-        return self._state[1][1]
+        return self._state[3]
 
     def belt_force_n(self) -> float:
         """The belt's tension, K_b (x_m − x_e) + c_b (v_m − v_e), positive pulling the carriage."""
-        (xm, vm, _, _), (xe, ve, _, _) = self._state
+        xm, vm, xe, ve = self._state
         return self._kb * (xm - xe) + self._cb * (vm - ve)
 
     def friction_force_n(self) -> float:
         """The friction the plant applied on the end-effector during the last step, positive
-        along +x: the velocity motor's force, the bias −β and the joint damping −c v."""
-        _, ve, _, motor = self._state[1]
-        return motor - self._bias - self.params.viscous_friction_n_s_per_m * ve
+        along +x: the engine's friction force, the bias −β and the joint damping −c v."""
+        ve = self._state[3]
+        return (
+            self.stage.friction_force_n() - self._bias - self.params.viscous_friction_n_s_per_m * ve
+        )
 
     # -- the Plant interface (sims.plants.base) ---------------------------------------------------
-    n_axes = 1
-
     @property
     def encoder_resolution(self) -> tuple[float]:
         """One count at the end-effector (m)."""
@@ -332,8 +268,7 @@ class SetupA:
 
     def grip_state(self) -> tuple[list[float], list[float]]:
         """The grip's (end-effector's) position and velocity along the stage."""
-        s = self._state[1]
-        return [s[0]], [s[1]]
+        return [self._state[2]], [self._state[3]]
 
     def truth(self) -> Truth:
         """Belt force, friction force and (unquantised) motor position."""

@@ -24,21 +24,16 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from importlib import resources
 
 import numpy as np
-import pybullet as pb
 
 from sims.checks import require_positive
 from sims.compensator import FrictionLaw
 from sims.config import ConfigError
 from sims.plants.base import ActuationDelay, Truth
 from sims.plants.drive import DriveStiffness
-from sims.plants.friction import AxisFriction, LoadFriction, check_stiction
+from sims.plants.friction import AxisFriction, LoadFriction, check_stiction, stribeck_bound
 
-LINK_JOINTS = (0, 1, 2)
-GRIP_LINK = 3
-ROTOR_JOINTS = (4, 5, 6)
 #: Control periods between refreshes of the arm's gravity torques and Jacobian for the load
 #: shares (chosen: 5 ms, in which the arm turns by at most a few mrad, ~1 % of a Jacobian entry;
 #: the hand's force itself enters every period).
@@ -145,7 +140,7 @@ class SetupBParams:
 
     @property
     def physics_time_step_s(self) -> float:
-        """The PyBullet step: the control period over the number of substeps."""
+        """The physics step: the control period over the number of substeps."""
         return self.control_period_s / self.physics_substeps
 
     def joint_friction(self) -> tuple[AxisFriction, ...]:
@@ -189,49 +184,10 @@ class SetupBParams:
         return tuple(f.law() for f in self.joint_friction())
 
 
-def load_arm(client: int) -> int:
-    """Load the arm's URDF into a physics client; returns its body id."""
-    urdf = resources.files("sims.plants") / "models" / "setup_b.urdf"
-    with resources.as_file(urdf) as path:
-        return pb.loadURDF(
-            str(path),
-            useFixedBase=True,
-            flags=pb.URDF_USE_INERTIA_FROM_FILE,
-            physicsClientId=client,
-        )
-
-
-def set_rotor_inertias(body: int, client: int, inertias: tuple[float, ...]) -> None:
-    """Give each rotor body its reflected inertia N² J_m about its spin axis."""
-    for joint, inertia in zip(ROTOR_JOINTS, inertias, strict=True):
-        # The spin axis carries N² J_m; the two others half of it each, the least that keeps the
-        # triangle inequality (they never turn: each rotor spins about its own fixed axis).
-        pb.changeDynamics(
-            body,
-            joint,
-            localInertiaDiagonal=(inertia / 2, inertia / 2, inertia),
-            physicsClientId=client,
-        )
-
-
-def prepare_arm(body: int, client: int, params: SetupBParams) -> None:
-    """Gravity, the rotors' reflected inertias and no default damping: the arm as both the plant
-    and the controller's model of it (:class:`sims.controller.ArmModel`) have it."""
-    pb.setGravity(0.0, 0.0, -params.gravity_m_per_s2, physicsClientId=client)
-    set_rotor_inertias(body, client, params.reflected_inertia_kg_m2)
-    for joint in (*LINK_JOINTS, *ROTOR_JOINTS):
-        pb.changeDynamics(
-            body,
-            joint,
-            linearDamping=0.0,
-            angularDamping=0.0,
-            jointDamping=0.0,
-            physicsClientId=client,
-        )
-
-
 class SetupB:
-    """Setup B in its own PyBullet client (DIRECT mode).
+    """Setup B on a physics engine (:mod:`sims.plants.engines`): the drives, the friction bounds,
+    the load shares, the encoders and the truth here, the arm's bodies, their stepping and their
+    kinematics the engine adapter's.
 
     Parameters
     ----------
@@ -240,47 +196,26 @@ class SetupB:
     extra_grip_mass_kg
         Mass rigidly attached to the grip, e.g. the experimenter's hand (whose weight is then the
         hand's to carry, see :mod:`sims.hand`).
+    engine
+        The physics engine (:data:`sims.plants.engines.ENGINES`).
     """
 
-    engine = "pybullet"
     n_joints = 3
     n_axes = 3
 
-    def __init__(self, params: SetupBParams, extra_grip_mass_kg: float = 0.0) -> None:
-        self.params = params
-        self.client = pb.connect(pb.DIRECT)
-        cid = self.client
-        self.body = load_arm(cid)
-        prepare_arm(self.body, cid, params)
-        pb.setTimeStep(params.physics_time_step_s, physicsClientId=cid)
-        # The three friction motors are coupled through the arm's mass matrix; with Bullet's
-        # default single inner iteration they leave a residual velocity that lets a held arm creep
-        # by several counts in 5 s (test_gravity_compensation_holds_the_arm).
-        pb.setPhysicsEngineParameter(
-            numNonContactInnerIterations=params.solver_inner_iterations, physicsClientId=cid
-        )
-        if extra_grip_mass_kg:
-            grip_mass = pb.getDynamicsInfo(self.body, GRIP_LINK, physicsClientId=cid)[0]
-            pb.changeDynamics(
-                self.body, GRIP_LINK, mass=grip_mass + extra_grip_mass_kg, physicsClientId=cid
-            )
-        for joint, c in zip(LINK_JOINTS, params.viscous_friction_nm_s_per_rad, strict=True):
-            pb.changeDynamics(self.body, joint, jointDamping=c, physicsClientId=cid)
-        # The rotors are torque driven: their default velocity motors are switched off.
-        pb.setJointMotorControlArray(
-            self.body, ROTOR_JOINTS, pb.VELOCITY_CONTROL, forces=[0.0] * 3, physicsClientId=cid
-        )
-        self._joints = [*LINK_JOINTS, *ROTOR_JOINTS]
-        self._init_common(params)
+    def __init__(
+        self, params: SetupBParams, extra_grip_mass_kg: float = 0.0, engine: str = "pybullet"
+    ) -> None:
+        from sims.plants.engines import arm_adapter
 
-    def _init_common(self, params: SetupBParams) -> None:
-        """What every engine's plant sets up alike, once its bodies exist: the drives, the
-        friction, the delay line, and the arm at rest at zero."""
+        self.params = params
+        self.engine = engine
+        self.arm = arm_adapter(engine)(params, extra_grip_mass_kg)
         self._k = list(params.joint_stiffness_nm_per_rad)
         self._drives = params.drive_stiffness()
-        self._springs = tuple(d.terms() for d in self._drives)
+        # per joint: the spring's low-torque slope, the twist where it ends, the whole curve
+        self._springs = tuple((d.terms()[0], d.terms()[1], d.torque) for d in self._drives)
         self._load = params.load_friction()
-        self._zero6 = [0.0] * 6
         self._res = params.encoder_resolution_rad
         self._substeps = params.physics_substeps
         self._delay = ActuationDelay(params.actuation_delay_ticks)
@@ -290,17 +225,15 @@ class SetupB:
     # -- configuration ---------------------------------------------------------------------------
     def mass_matrix(self) -> np.ndarray:
         """The joint-space mass matrix at the current pose (kg m²; the links, then the rotors)."""
-        return np.array(
-            pb.calculateMassMatrix(self.body, self._positions6(), physicsClientId=self.client)
-        )
+        return self.arm.mass_matrix(self._q)
 
     def _spring_damping(self) -> list[float]:
         """c_i = 2 ζ sqrt(K_i μ_i) with K_i the drive's low-torque K1 and μ_i the two-inertia
         reduced inertia at the current pose."""
         m = self.mass_matrix()
         out = []
-        for i, (li, ri) in enumerate(zip(LINK_JOINTS, range(3, 6), strict=True)):
-            j_link, j_rotor = m[li, li], m[ri, ri]
+        for i in range(3):
+            j_link, j_rotor = m[i, i], m[3 + i, 3 + i]
             mu = j_link * j_rotor / (j_link + j_rotor)
             out.append(2 * self.params.joint_damping_ratio * math.sqrt(self._k[i] * mu))
         return out
@@ -314,15 +247,13 @@ class SetupB:
         if load is not None:
             self._load = load
         falls = self._load.falls
-        load = self._load
-        self._load_terms = (load.external, load.motor, load.external_stribeck, load.motor_stribeck)
         self._terms = tuple(f.terms(falls) for f in friction)
         self._stiction = any(f.has_stiction for f in friction) or falls
         self._shares = [(0.0, 0.0)] * 3
         levels = [f.limit_and_bias(0.0) for f in friction]
         self._limits = [lb[0] for lb in levels]
         self._bias = [lb[1] for lb in levels]
-        self._set_limits(self._limits)
+        self.arm.set_limits(self._limits)
 
     def set_coulomb_friction(self, friction_nm) -> None:
         """Symmetric Coulomb friction per link at these levels, with no stiction (for tests)."""
@@ -332,27 +263,9 @@ class SetupB:
             LoadFriction(),
         )
 
-    def _set_limits(self, limits: list[float]) -> None:
-        """The links' velocity motors held at 0 with these torque limits."""
-        pb.setJointMotorControlArray(
-            self.body,
-            LINK_JOINTS,
-            pb.VELOCITY_CONTROL,
-            targetVelocities=[0.0] * 3,
-            forces=list(limits),
-            physicsClientId=self.client,
-        )
-
     def lock_rotors(self, locked: tuple[bool, bool, bool]) -> None:
         """Hold the chosen rotors still (for tests of one joint with the others locked)."""
-        pb.setJointMotorControlArray(
-            self.body,
-            ROTOR_JOINTS,
-            pb.VELOCITY_CONTROL,
-            targetVelocities=[0.0] * 3,
-            forces=[1e6 if lock else 0.0 for lock in locked],
-            physicsClientId=self.client,
-        )
+        self.arm.hold_rotors([1e6 if lock else 0.0 for lock in locked])
 
     def reset(self, link_angles_rad, rotor_angles_rad=None) -> None:
         """Place the arm at rest; the rotors default to their spring-free positions.
@@ -360,182 +273,124 @@ class SetupB:
         The drives' damping is set here, from the joint damping ratio at this pose.
         """
         rotor = link_angles_rad if rotor_angles_rad is None else rotor_angles_rad
-        self._place(link_angles_rad, rotor)
-        self._state = self._read()
-        self._grip = None
+        self._q, self._v = self.arm.place([*link_angles_rad, *rotor])
         self._delay.clear()
         self._geometry_age = 0
         # The drives' damping gives ζ to each joint's two-inertia mode at this pose.
         self._c = self._spring_damping()
         self._drive = self.spring_torque_nm()
 
-    def _place(self, link_angles_rad, rotor_angles_rad) -> None:
-        for joints, values in ((LINK_JOINTS, link_angles_rad), (ROTOR_JOINTS, rotor_angles_rad)):
-            for j, q in zip(joints, values, strict=True):
-                pb.resetJointState(self.body, j, q, 0.0, physicsClientId=self.client)
-
     def preload_springs(self, torques_nm: list[float]) -> None:
         """Wind the springs so that they carry these link torques (the arm's weight, as the
         controller's model computes it) at the current link angles."""
-        q = [s[0] for s in self._state[:3]]
+        q = self._q[:3]
         self.reset(q, [q[i] + self._drives[i].twist(torques_nm[i]) for i in range(3)])
 
     def close(self) -> None:
-        """Disconnect the physics client."""
-        pb.disconnect(physicsClientId=self.client)
+        """Release the engine's model."""
+        self.arm.close()
 
     # -- stepping --------------------------------------------------------------------------------
-    def _read(self) -> tuple:
-        return pb.getJointStates(self.body, self._joints, physicsClientId=self.client)
-
-    def _positions6(self) -> list[float]:
-        return [s[0] for s in self._state]
-
     def _arm_geometry(self) -> tuple:
         """(−ID(q, q̇, 0), the grip's translational Jacobian rows) at the current state: the
         links' gravity and Coriolis torques, and what maps a force at the grip to link torques."""
-        cid, body, s = self.client, self.body, self._state
-        q = [x[0] for x in s]
-        bias = pb.calculateInverseDynamics(body, q, [x[1] for x in s], self._zero6,
-                                           physicsClientId=cid)  # fmt: skip
-        rows, _ = pb.calculateJacobian(
-            body, GRIP_LINK, (0.0, 0.0, 0.0), q, self._zero6, self._zero6, physicsClientId=cid
-        )
-        return [-b for b in bias[:3]], rows
+        bias, rows = self.arm.geometry(self._q, self._v)
+        return [-b for b in bias], rows
 
     def external_torque_nm(self, grip_force_n, geometry: tuple | None = None) -> list[float]:
         """τ_e: the torque on each link from outside its drive, gravity (and the Coriolis terms)
         plus the force at the grip through Jᵀ, with the :meth:`_arm_geometry` given (default:
         at the current state)."""
-        (g0, g1, g2), (j0, j1, j2) = geometry or self._arm_geometry()
-        f0, f1, f2 = grip_force_n
-        return [
-            j0[0] * f0 + j1[0] * f1 + j2[0] * f2 + g0,
-            j0[1] * f0 + j1[1] * f1 + j2[1] * f2 + g1,
-            j0[2] * f0 + j1[2] * f1 + j2[2] * f2 + g2,
-        ]
+        gravity, (jx, jy, jz) = geometry or self._arm_geometry()
+        fx, fy, fz = grip_force_n
+        return [jx[i] * fx + jy[i] * fy + jz[i] * fz + gravity[i] for i in range(3)]
 
     def _update_load_shares(self, grip_force_n) -> None:
-        """The load shares of each link's friction bound (:meth:`LoadFriction.shares`, inlined),
-        from the external torque at the start of the control period and the drive's torque of
-        the last physics step, held through the period's steps. The arm's geometry (gravity
-        torques, Jacobian) is refreshed every ``GEOMETRY_TICKS`` periods; the hand's force enters
-        every period."""
+        """The load shares of each link's friction bound (:meth:`LoadFriction.shares`), from the
+        external torque at the start of the control period and the drive's torque of the last
+        physics step, held through the period's steps. The arm's geometry (gravity torques,
+        Jacobian) is refreshed every ``GEOMETRY_TICKS`` periods; the hand's force enters every
+        period."""
         self._geometry_age -= 1
         if self._geometry_age <= 0:
             self._geometry = self._arm_geometry()
             self._geometry_age = GEOMETRY_TICKS
-        e0, e1, e2 = self.external_torque_nm(grip_force_n, self._geometry)
-        m0, m1, m2 = self._drive
-        ke, km, kes, kms = self._load_terms
-        self._shares = [
-            (abs(ke * e0 - km * m0), abs(kes * e0 - kms * m0)),
-            (abs(ke * e1 - km * m1), abs(kes * e1 - kms * m1)),
-            (abs(ke * e2 - km * m2), abs(kes * e2 - kms * m2)),
-        ]
+        load = self._load
+        external = self.external_torque_nm(grip_force_n, self._geometry)
+        self._shares = [load.shares(m, e) for m, e in zip(self._drive, external, strict=True)]
 
     def advance(self, motor_torque_nm: list[float], grip_force_n: list[float]) -> None:
         """Hold the rotors' torques and the force at the grip for one control period: the
         friction bound set once, from its start (module docstring), the springs at every step."""
-        body, cid, joints = self.body, self.client, self._joints
-        c0, c1, c2 = self._c
-        u0, u1, u2 = motor_torque_nm
-        get, setm, push = pb.getJointStates, pb.setJointMotorControlArray, pb.applyExternalForce
-        step = pb.stepSimulation
-        torque, world = pb.TORQUE_CONTROL, pb.WORLD_FRAME
-        grip_at = self._grip_position
-        force = tuple(grip_force_n)
-        stiction, exp = self._stiction, math.exp
-        # limit_and_bias of each link's friction, inlined (2 M calls a session): the same
-        # arithmetic in the same order, so the same bits (tests/test_realism.py checks it)
-        (p0, e0, n0, f0, s0), (p1, e1, n1, f1, s1), (p2, e2, n2, f2, s2) = self._terms
+        arm, force = self.arm, tuple(grip_force_n)
+        arm.begin_period(force)
         if self._load.active:
             self._update_load_shares(force)
-        (a0, z0), (a1, z1), (a2, z2) = self._shares
-        # DriveStiffness.torque inlined below T1 (where the drives spend most steps); above, the
-        # method (the same arithmetic; tests/test_drive.py)
-        (k0, x0, *_), (k1, x1, *_), (k2, x2, *_) = self._springs
-        spring0, spring1, spring2 = (d.torque for d in self._drives)
-        b0, b1, b2 = self._bias
-        s = self._state
-        if stiction:  # the bound at the period's start, held through its physics steps
-            (_, v0, _, _), (_, v1, _, _), (_, v2, _, _) = s[:3]
-            g = exp(-((v0 / s0) ** 2))
-            hi, lo = p0 + e0 * g, n0 + f0 * g
-            l0, b0 = (hi + lo) / 2 + a0 + g * z0, (hi - lo) / 2
-            g = exp(-((v1 / s1) ** 2))
-            hi, lo = p1 + e1 * g, n1 + f1 * g
-            l1, b1 = (hi + lo) / 2 + a1 + g * z1, (hi - lo) / 2
-            g = exp(-((v2 / s2) ** 2))
-            hi, lo = p2 + e2 * g, n2 + f2 * g
-            l2, b2 = (hi + lo) / 2 + a2 + g * z2, (hi - lo) / 2
-            if [l0, l1, l2] != self._limits:
-                self._set_limits([l0, l1, l2])
-                self._limits = [l0, l1, l2]
+        q, v = self._q, self._v
+        if self._stiction:  # the bound at the period's start, held through its physics steps
+            bounds = [
+                stribeck_bound(terms, w, kinetic, static)
+                for terms, w, (kinetic, static) in zip(
+                    self._terms, v[:3], self._shares, strict=True
+                )
+            ]
+            self._bias = [b for _, b in bounds]
+            limits = [limit for limit, _ in bounds]
+            if limits != self._limits:
+                arm.set_limits(limits)
+                self._limits = limits
+        (b0, b1, b2), (u0, u1, u2) = self._bias, motor_torque_nm
+        springs, damping = self._springs, self._c
         for _ in range(self._substeps):
-            (q0, v0, _, _), (q1, v1, _, _), (q2, v2, _, _) = s[:3]
-            (r0, rv0, _, _), (r1, rv1, _, _), (r2, rv2, _, _) = s[3:]
-            d0, d1, d2 = r0 - q0, r1 - q1, r2 - q2
-            t0 = (k0 * d0 if -x0 <= d0 <= x0 else spring0(d0)) + c0 * (rv0 - v0)
-            t1 = (k1 * d1 if -x1 <= d1 <= x1 else spring1(d1)) + c1 * (rv1 - v1)
-            t2 = (k2 * d2 if -x2 <= d2 <= x2 else spring2(d2)) + c2 * (rv2 - v2)
-            setm(
-                body,
-                joints,
-                torque,
-                forces=(t0 - b0, t1 - b1, t2 - b2, u0 - t0, u1 - t1, u2 - t2),
-                physicsClientId=cid,
+            # the spring's torque (its low-torque line inlined: the same arithmetic as the
+            # curve's, tests/test_drive.py) and the drive's damping, per joint
+            t0, t1, t2 = (
+                (k * twist if -x <= (twist := r - p) <= x else torque(twist)) + c * (rv - w)
+                for (k, x, torque), c, p, r, w, rv in zip(
+                    springs, damping, q[:3], q[3:], v[:3], v[3:], strict=True
+                )
             )
-            push(body, GRIP_LINK, force, grip_at, world, physicsClientId=cid)
-            step(physicsClientId=cid)
-            s = get(body, joints, physicsClientId=cid)
-        self._state = s
-        self._bias = [b0, b1, b2]
+            q, v = arm.step((t0 - b0, t1 - b1, t2 - b2, u0 - t0, u1 - t1, u2 - t2))
+        self._q, self._v = q, v
         self._drive = (t0, t1, t2)
-        self._grip = None
 
     # -- accessors (of the state at the current control tick) -------------------------------------
-    @property
-    def _grip_position(self) -> tuple:
-        return self.grip_state()[0]
-
     def grip_state(self) -> tuple[tuple, tuple]:
         """The grip's position (m) and velocity (m/s) in the base frame."""
-        if self._grip is None:
-            ls = pb.getLinkState(
-                self.body, GRIP_LINK, computeLinkVelocity=1, physicsClientId=self.client
-            )
-            self._grip = (ls[0], ls[6])
-        return self._grip
+        return self.arm.grip_state()
 
     def link_angles_rad(self) -> list[float]:
         """The link joints' angles."""
-        return [s[0] for s in self._state[:3]]
+        return self._q[:3]
 
     def link_velocities_rad_per_s(self) -> list[float]:
         """The link joints' velocities."""
-        return [s[1] for s in self._state[:3]]
+        return self._v[:3]
 
     def motor_angles_rad(self) -> list[float]:
         """The rotors' angles on the link side, θ_m / N."""
-        return [s[0] for s in self._state[3:]]
+        return self._q[3:]
+
+    def motor_velocities_rad_per_s(self) -> list[float]:
+        """The rotors' velocities on the link side, ω_m / N."""
+        return self._v[3:]
 
     def encoder_rad(self) -> list[float]:
         """What the controller sees: the rotors' angles floored to whole counts, link side."""
-        s, (e0, e1, e2), floor = self._state, self._res, math.floor
-        return [floor(s[3][0] / e0) * e0, floor(s[4][0] / e1) * e1, floor(s[5][0] / e2) * e2]
+        floor = math.floor
+        return [floor(r / count) * count for r, count in zip(self._q[3:], self._res, strict=True)]
 
     def spring_torque_nm(self) -> list[float]:
         """The harmonic drives' torques τ(θ_m/N − q) + c (ω_m/N − q̇), on the links."""
-        s, d, c = self._state, self._drives, self._c
-        return [
-            d[i].torque(s[3 + i][0] - s[i][0]) + c[i] * (s[3 + i][1] - s[i][1]) for i in range(3)
-        ]
+        q, v, d, c = self._q, self._v, self._drives, self._c
+        return [d[i].torque(q[3 + i] - q[i]) + c[i] * (v[3 + i] - v[i]) for i in range(3)]
 
     def friction_torque_nm(self) -> list[float]:
-        """The friction the plant applied on each link: velocity motor, bias and joint damping."""
-        c, b = self.params.viscous_friction_nm_s_per_rad, self._bias
-        return [self._state[i][3] - b[i] - c[i] * self._state[i][1] for i in range(3)]
+        """The friction the plant applied on each link: the engine's friction torque, the bias
+        and the joint damping."""
+        c, b, v = self.params.viscous_friction_nm_s_per_rad, self._bias, self._v
+        f = self.arm.friction_torques_nm()
+        return [f[i] - b[i] - c[i] * v[i] for i in range(3)]
 
     # -- the Plant interface (sims.plants.base) ---------------------------------------------------
     @property
@@ -549,29 +404,8 @@ class SetupB:
 
     def truth(self) -> Truth:
         """Transmission torques, friction torques and (unquantised) motor angles, per joint:
-        :meth:`spring_torque_nm`, :meth:`friction_torque_nm` and :meth:`motor_angles_rad`, in
-        one pass over the state (the same arithmetic; it runs every tick)."""
-        (
-            (q0, w0, _, m0),
-            (q1, w1, _, m1),
-            (q2, w2, _, m2),
-            (r0, v0, _, _),
-            (r1, v1, _, _),
-            (r2, v2, _, _),
-        ) = self._state
-        k0, k1, k2 = (d.torque for d in self._drives)
-        c0, c1, c2 = self._c
-        d0, d1, d2 = self.params.viscous_friction_nm_s_per_rad
-        b0, b1, b2 = self._bias
-        return Truth(
-            [
-                k0(r0 - q0) + c0 * (v0 - w0),
-                k1(r1 - q1) + c1 * (v1 - w1),
-                k2(r2 - q2) + c2 * (v2 - w2),
-            ],
-            [m0 - b0 - d0 * w0, m1 - b1 - d1 * w1, m2 - b2 - d2 * w2],
-            [r0, r1, r2],
-        )
+        :meth:`spring_torque_nm`, :meth:`friction_torque_nm` and :meth:`motor_angles_rad`."""
+        return Truth(self.spring_torque_nm(), self.friction_torque_nm(), self.motor_angles_rad())
 
     def friction_laws(self) -> tuple[FrictionLaw, ...]:
         """The kinetic part of the plant's true friction (eq. 1), as
