@@ -60,19 +60,20 @@ def bench_compensator(n_steps: int = 200_000) -> None:
             print(f"{name} step, {n_joints} joint(s): {us:.2f} µs")
 
 
-def _bare_steps(plant, n_steps: int) -> float:
+def bare_steps(plant, n_steps: int) -> float:
     """The wall time of ``n_steps`` bare physics steps of ``plant`` on its engine (s)."""
+    adapter = plant.arm if hasattr(plant, "arm") else plant.stage  # the engine's bodies
     if plant.engine == "mujoco":
         from mujoco import mj_step
 
-        model, data = plant.model, plant.data
+        model, data = adapter.model, adapter.data
         t0 = time.perf_counter()
         for _ in range(n_steps):
             mj_step(model, data)
         return time.perf_counter() - t0
     import pybullet as pb
 
-    step, cid = pb.stepSimulation, plant.client
+    step, cid = pb.stepSimulation, adapter.client
     t0 = time.perf_counter()
     for _ in range(n_steps):
         step(physicsClientId=cid)
@@ -111,7 +112,7 @@ def measure_setup(
     # The bare reference: the same plant, built as the run builds it, stepped with no loop around.
     session = build_session(config, setup, "sec5", "PD", 0)
     n_steps = len(log.time_s) * session.plant.params.physics_substeps
-    out["bare_s"] = _bare_steps(session.plant, n_steps)
+    out["bare_s"] = bare_steps(session.plant, n_steps)
     out["n_steps"] = n_steps
     session.close()
     # The floor of any loop that drives this plant from Python at this step: the plant's own
