@@ -278,6 +278,11 @@ class SetupB:
         self._geometry_age = 0
         # The drives' damping gives ζ to each joint's two-inertia mode at this pose.
         self._c = self._spring_damping()
+        # per joint: its index, its spring's low-torque slope and end, the whole curve, damping
+        self._joint_drives = [
+            (i, (*spring, c))
+            for i, (spring, c) in enumerate(zip(self._springs, self._c, strict=True))
+        ]
         self._drive = self.spring_torque_nm()
 
     def preload_springs(self, torques_nm: list[float]) -> None:
@@ -340,16 +345,15 @@ class SetupB:
                 arm.set_limits(limits)
                 self._limits = limits
         (b0, b1, b2), (u0, u1, u2) = self._bias, motor_torque_nm
-        springs, damping = self._springs, self._c
+        joints = self._joint_drives
         for _ in range(self._substeps):
             # the spring's torque (its low-torque line inlined: the same arithmetic as the
             # curve's, tests/test_drive.py) and the drive's damping, per joint
-            t0, t1, t2 = (
-                (k * twist if -x <= (twist := r - p) <= x else torque(twist)) + c * (rv - w)
-                for (k, x, torque), c, p, r, w, rv in zip(
-                    springs, damping, q[:3], q[3:], v[:3], v[3:], strict=True
-                )
-            )
+            t0, t1, t2 = [
+                (k * twist if -x <= (twist := q[3 + i] - q[i]) <= x else torque(twist))
+                + c * (v[3 + i] - v[i])
+                for i, (k, x, torque, c) in joints
+            ]
             q, v = arm.step((t0 - b0, t1 - b1, t2 - b2, u0 - t0, u1 - t1, u2 - t2))
         self._q, self._v = q, v
         self._drive = (t0, t1, t2)
