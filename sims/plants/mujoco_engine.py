@@ -2,8 +2,9 @@
 
 MuJoCo (the ``mujoco`` package, an optional dependency group: ``uv sync --group mujoco``) reads the
 same URDF files as PyBullet (``models/``), so both engines integrate the same bodies, masses,
-inertias and joint axes; the plants then set the same parameters (:mod:`sims.plants.setup_a_mujoco`,
-:mod:`sims.plants.setup_b_mujoco`).
+inertias and joint axes; :class:`MuJoCoStage` and :class:`MuJoCoArm` are the engine adapters of
+the setups' models (:mod:`sims.plants.setup_a`, :mod:`sims.plants.setup_b`), the calls of
+:mod:`sims.plants.bullet_engine`'s on MuJoCo.
 
 Solver settings, decided by the physics the plants need (docs/engines.md has the measurements):
 
