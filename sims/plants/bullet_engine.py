@@ -187,27 +187,24 @@ class BulletArm:
         """The joint-space mass matrix at ``q`` (kg m²; the links, then the rotors)."""
         return np.array(pb.calculateMassMatrix(self.body, q, physicsClientId=self.client))
 
-    def set_limits(self, limits: list[float]) -> None:
-        """The links' friction motors, held at 0, bounded by these torques."""
+    def _hold(self, joints: tuple[int, ...], torques: list[float]) -> None:
+        """These joints' velocity motors held at 0, bounded by these torques."""
         pb.setJointMotorControlArray(
             self.body,
-            LINK_JOINTS,
+            joints,
             pb.VELOCITY_CONTROL,
-            targetVelocities=[0.0] * 3,
-            forces=list(limits),
+            targetVelocities=[0.0] * len(joints),
+            forces=list(torques),
             physicsClientId=self.client,
         )
 
+    def set_limits(self, limits: list[float]) -> None:
+        """The links' friction motors, held at 0, bounded by these torques."""
+        self._hold(LINK_JOINTS, limits)
+
     def hold_rotors(self, torques: list[float]) -> None:
         """The rotors' velocity motors, held at 0, bounded by these torques (0: free)."""
-        pb.setJointMotorControlArray(
-            self.body,
-            ROTOR_JOINTS,
-            pb.VELOCITY_CONTROL,
-            targetVelocities=[0.0] * 3,
-            forces=torques,
-            physicsClientId=self.client,
-        )
+        self._hold(ROTOR_JOINTS, torques)
 
     def place(self, q: list[float]) -> tuple[list[float], list[float]]:
         """The links and rotors at these angles, at rest; (angles, velocities) now."""
