@@ -13,7 +13,7 @@ import os
 import sys
 from pathlib import Path
 
-from sims.cases import CASES
+from sims.cases import CASE_NAMES
 from sims.config import load
 from sims.errors import UserError
 from sims.files import check_output_path, exit_on_sigterm
@@ -41,7 +41,7 @@ def _parser() -> argparse.ArgumentParser:
         choices=EXPERIMENTS,
         help="sec5 (metronome-paced cycles, default) or sec6 (point to point with a hold)",
     )
-    run.add_argument("--case", required=True, choices=tuple(CASES))
+    run.add_argument("--case", required=True, choices=CASE_NAMES)
     run.add_argument("--seed", type=int, default=0, help="the session's RNG seed (default 0)")
     run.add_argument("--out", required=True, help="the MCAP file to write")
     run.add_argument("--config", default=None, help="config file (default: the workflow's)")

@@ -1,11 +1,13 @@
 """The cases of the paper by the name a user types, each built from the compensators of
-:mod:`sims.compensator` and the settings of Secs. 5 and 6.2."""
+:mod:`sims.compensator` and the settings of Secs. 5 and 6.2, and the field's baselines beside
+them (:mod:`sims.baselines`, tuned by the rules of docs/baselines.md)."""
 
 from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
 
+from sims.baselines import CoulombViscous, DisturbanceObserver, LuGreObserver
 from sims.compensator import (
     AlgFC,
     AlgFC2,
@@ -15,7 +17,16 @@ from sims.compensator import (
     NoCompensation,
 )
 
-__all__ = ["CASES", "Sec6Settings", "build_compensator"]
+__all__ = [
+    "BASELINES",
+    "CASES",
+    "CASE_NAMES",
+    "BaselineRules",
+    "Device",
+    "Sec6Settings",
+    "build_compensator",
+    "dob_cutoff_rad_per_s",
+]
 
 
 @dataclass(frozen=True)
@@ -27,6 +38,70 @@ class Sec6Settings:
     rate_w: float
     velocity_threshold: tuple[float, ...]
     dither_ratio: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class Device:
+    """What the baselines' rules read of the device, per compensated joint, in the
+    compensator's units: one encoder count (m or rad) and the motor side's nominal inertia as
+    the controller knows it (kg or kg m²)."""
+
+    encoder_resolution: tuple[float, ...]
+    nominal_inertia: tuple[float, ...]
+
+
+@dataclass(frozen=True)
+class BaselineRules:
+    """The baselines' tuning rules (the config's ``baselines``, docs/baselines.md): the velocity
+    filter's time constant τ_v (s), the LuGre bristle damping σ1, the DOB's largest g·T, and the
+    share of the Coulomb level one encoder count may move the DOB's output by."""
+
+    velocity_filter_s: float
+    lugre_damping: float
+    dob_bandwidth_period_product: float
+    dob_count_share: float
+
+
+def _need_device(case: str, device: tuple[Device, BaselineRules] | None):
+    if device is None:
+        raise ValueError(f"case {case!r} needs the device and the baselines' rules")
+    return device
+
+
+def _cv(s: CompensatorSettings, _: Sec6Settings | None, device) -> Compensator:
+    dev, rules = _need_device("CV", device)
+    tau = rules.velocity_filter_s
+    boundary = [count / tau for count in dev.encoder_resolution]  # one count per τ_v
+    return CoulombViscous(s.friction, boundary, (tau,) * s.n_joints, s.time_step_s)
+
+
+def _lugre(s: CompensatorSettings, _: Sec6Settings | None, device) -> Compensator:
+    _, rules = _need_device("LuGre", device)
+    n, tau = s.n_joints, rules.velocity_filter_s
+    return LuGreObserver(
+        s.friction, s.stiffness, (rules.lugre_damping,) * n, (tau,) * n, s.time_step_s
+    )
+
+
+def dob_cutoff_rad_per_s(
+    device: Device, rules: BaselineRules, coulomb: tuple[float, ...], period_s: float
+) -> list[float]:
+    """The DOB's cut-off per joint: the largest g with g T ≤ the rules' product and one count in
+    one period moving u (= −e^{−gT} g J_n ω) by at most the rules' share of min(F_p, F_n)."""
+    out = []
+    for count, inertia, level in zip(
+        device.encoder_resolution, device.nominal_inertia, coulomb, strict=True
+    ):
+        by_noise = rules.dob_count_share * level * period_s / (inertia * count)
+        out.append(min(rules.dob_bandwidth_period_product / period_s, by_noise))
+    return out
+
+
+def _dob(s: CompensatorSettings, _: Sec6Settings | None, device) -> Compensator:
+    dev, rules = _need_device("DOB", device)
+    levels = tuple(min(law.positive, law.negative) for law in s.friction)
+    cutoff = dob_cutoff_rad_per_s(dev, rules, levels, s.time_step_s)
+    return DisturbanceObserver(dev.nominal_inertia, cutoff, s.time_step_s)
 
 
 def _nc(s: CompensatorSettings, _: Sec6Settings | None) -> Compensator:
@@ -80,6 +155,11 @@ def _alg_fc2(s: CompensatorSettings, s6: Sec6Settings | None) -> Compensator:
     )
 
 
+#: The field's baselines (:mod:`sims.baselines`), by the name a user types: CV (model-based
+#: Coulomb–viscous compensation), LuGre (the LuGre observer) and DOB (Ohnishi's disturbance
+#: observer). Each is built from the settings and the device.
+BASELINES = {"CV": _cv, "LuGre": _lugre, "DOB": _dob}
+
 #: The cases of the paper, by the name a user types. Sec. 5: NC (no compensation), C (α = 0,
 #: R_d = 0, Mahvash & Okamura's compensator extended by Φ), CD (C with dither), P (α > 0,
 #: R_d = 0) and PD (α > 0 with dither, the proposed method). Sec. 6.2: alpha_N (α ≡ α_N),
@@ -98,12 +178,23 @@ CASES: dict[str, Callable[[CompensatorSettings, Sec6Settings | None], Compensato
 }
 
 
+#: Every case a user may name: the paper's, then the baselines.
+CASE_NAMES = (*CASES, *BASELINES)
+
+
 def build_compensator(
-    case: str, settings: CompensatorSettings, sec6: Sec6Settings | None = None
+    case: str,
+    settings: CompensatorSettings,
+    sec6: Sec6Settings | None = None,
+    device: tuple[Device, BaselineRules] | None = None,
 ) -> Compensator:
-    """The compensator of a named case (see :data:`CASES`)."""
+    """The compensator of a named case (see :data:`CASES` and :data:`BASELINES`); a baseline
+    needs ``device`` (the device and the rules that tune it)."""
+    if case in BASELINES:
+        return BASELINES[case](settings, sec6, device)
     try:
         make = CASES[case]
     except KeyError:
-        raise ValueError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}") from None
+        allowed = ", ".join(CASE_NAMES)
+        raise ValueError(f"case = {case!r} is not known; allowed: {allowed}") from None
     return make(settings, sec6)

@@ -13,7 +13,7 @@ from pathlib import Path
 
 import numpy as np
 
-from sims.cases import CASES
+from sims.cases import CASE_NAMES
 from sims.config import ConfigError, validate
 from sims.friction_law import FrictionLaw
 from sims.log import write_log
@@ -91,8 +91,8 @@ def check_run_arguments(setup: str, case: str, seed: int, experiment: str) -> No
         raise ConfigError(
             f"experiment = {experiment!r} is not known; allowed: {', '.join(EXPERIMENTS)}"
         )
-    if case not in CASES:
-        raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASES)}")
+    if case not in CASE_NAMES:
+        raise ConfigError(f"case = {case!r} is not known; allowed: {', '.join(CASE_NAMES)}")
     if not (isinstance(seed, int) and not isinstance(seed, bool) and 0 <= seed < 2**63):
         raise ConfigError(
             f"seed = {seed!r} is not allowed: it must be an integer with 0 ≤ seed < 2**63"

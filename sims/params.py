@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from sims.cases import Sec6Settings, build_compensator
+from sims.cases import BASELINES, BaselineRules, Device, Sec6Settings, build_compensator
 from sims.compensator import Compensator, CompensatorSettings
 from sims.config import ConfigError
 from sims.experimenter import ExperimenterParams, HoldParams
@@ -160,7 +160,26 @@ def compensator(
     if joints is not None:
         laws = tuple(laws[j] for j in joints)
     settings, sec6 = _settings(config, setup, laws)
-    return build_compensator(case, settings, sec6)
+    device = baseline_device(config, setup, joints) if case in BASELINES else None
+    return build_compensator(case, settings, sec6, device)
+
+
+def baseline_device(
+    config: Mapping, setup: str, joints: tuple[int, ...] | None = None
+) -> tuple[Device, BaselineRules]:
+    """What the baselines' rules read (docs/baselines.md): per joint (all by default) one
+    encoder count and the motor side's nominal inertia, in the compensator's units (Setup A:
+    m and the rotor's inertia reflected through the lead, kg; Setup B: the link side's rad and
+    N² J_m, kg m²), and the config's ``baselines`` rules."""
+    params = plant_params(config, setup)
+    if setup == "A":
+        counts, inertia = (params.encoder_resolution_m,), (params.motor_mass_kg,)
+    else:
+        counts, inertia = params.encoder_resolution_rad, params.reflected_inertia_kg_m2
+    if joints is not None:
+        counts = tuple(counts[j] for j in joints)
+        inertia = tuple(inertia[j] for j in joints)
+    return Device(tuple(counts), tuple(inertia)), BaselineRules(**config["baselines"])
 
 
 # -- the experiment as data -----------------------------------------------------------------------

@@ -228,19 +228,19 @@ def test_the_plants_and_the_identification_import_no_algorithm():
         for m, path in _sources("sims").items()
         if m.startswith("sims.plants") or m in ("sims.identify", "sims.friction_law")
         for imported, _ in _imports(path)
-        if imported == "sims.compensator"
+        if imported in ("sims.compensator", "sims.baselines")
     ]
     assert offenders == []
 
 
 def test_the_algorithms_import_the_standard_library_only():
-    """sims.compensator and the law it assumes can be lifted onto a real controller as they are:
-    nothing but the standard library and each other."""
+    """sims.compensator, the baselines and the law they assume can be lifted onto a real
+    controller as they are: nothing but the standard library and each other."""
     import sys
 
     offenders = [
         f"{m}: {imported}"
-        for m in ("sims.compensator", "sims.friction_law")
+        for m in ("sims.compensator", "sims.baselines", "sims.friction_law")
         for imported, _ in _imports(_sources("sims")[m])
         if imported.split(".")[0] not in sys.stdlib_module_names
         and imported not in ("sims.friction_law", "__future__")

@@ -134,6 +134,12 @@ force_sensor:                            # the NITTA IFS-50M31A25-I25 of both se
   bandwidth_hz: 500.0                    # [chosen] first-order anti-aliasing at the Nyquist frequency of the 1 kHz sampling
   range_n: 250.0                         # [chosen] the rated range per axis that the noise figure above assumes (~250 N, the class of 6-axis sensors of this size); no datasheet at hand. A reading beyond it reads the range and sets the axis' overload flag
 
+baselines:                               # the field's compensators beside the paper's (cases CV, LuGre, DOB; sims.baselines; docs/baselines.md): one rule for every device
+  velocity_filter_s: 0.01                # [chosen] τ_v: a 16 Hz cut-off, above a 0.667 Hz stroke's content, ten control periods averaged (a slide of one count per 10 ms reads as steady); CV's boundary layer is one count per τ_v
+  lugre_damping: 0.0                     # [chosen] σ1 (N s/m, N m s/rad): the identification measures no presliding damping and the plants model none
+  dob_bandwidth_period_product: 0.5      # [chosen] the DOB's g T at most 0.5 (g ≤ 500 rad/s at 1 kHz), well inside the sampled loop's π
+  dob_count_share: 0.1                   # [chosen] one encoder count in one period moves the DOB's output by at most a tenth of the identified Coulomb level
+
 hand:
   metronome_hz: 0.667                    # [paper] Sec. 5.1
   lead_in_s: 1.5                         # [chosen] one beat interval of rest before the first beat; not analysed

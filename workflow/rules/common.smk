@@ -134,6 +134,7 @@ SIM_KEYS = (
     "setup_b",
     "hand",
     "force_sensor",
+    "baselines",
 )
 
 

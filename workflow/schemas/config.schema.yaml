@@ -34,14 +34,14 @@ properties:
   cases:
     description: Compensator cases of Sec. 5 to run (names as in sims.compensator.CASES).
     type: array
-    items: {enum: [NC, C, CD, P, PD, PD_saw, alpha_N, alpha_H, algFC2]}
+    items: {enum: [NC, C, CD, P, PD, PD_saw, alpha_N, alpha_H, algFC2, CV, LuGre, DOB]}
     minItems: 1
     uniqueItems: true
     default: [NC, C, CD, P, PD]
   sec6_cases:
     description: Cases of Sec. 6.2 to run.
     type: array
-    items: {enum: [NC, C, CD, P, PD, PD_saw, alpha_N, alpha_H, algFC2]}
+    items: {enum: [NC, C, CD, P, PD, PD_saw, alpha_N, alpha_H, algFC2, CV, LuGre, DOB]}
     minItems: 1
     uniqueItems: true
     default: [alpha_N, alpha_H, algFC2]
@@ -895,6 +895,28 @@ properties:
         description: (N) the rated range per axis; a reading beyond it reads ±range, its overload flag set.
         $ref: "#/$defs/positive"
         default: 250.0
+
+  baselines:
+    description: >
+      The rules that tune the field's compensators beside the paper's (cases CV, LuGre and DOB:
+      sims.baselines, docs/baselines.md), the same for both setups and every panel member.
+    type: object
+    additionalProperties: false
+    required: [velocity_filter_s, lugre_damping, dob_bandwidth_period_product, dob_count_share]
+    default: {velocity_filter_s: 0.01, lugre_damping: 0.0, dob_bandwidth_period_product: 0.5, dob_count_share: 0.1}
+    properties:
+      velocity_filter_s:
+        description: (s) τ_v, the time constant of the encoder velocity's low-pass (CV, LuGre); CV's boundary layer is one count per τ_v.
+        $ref: "#/$defs/positive"
+      lugre_damping:
+        description: (N s/m or N m s/rad) σ1, the LuGre observer's bristle damping.
+        $ref: "#/$defs/nonnegative"
+      dob_bandwidth_period_product:
+        description: The DOB's cut-off times the control period, g T, at most (dimensionless).
+        $ref: "#/$defs/positive"
+      dob_count_share:
+        description: The share of the identified Coulomb level that one encoder count in one period may move the DOB's output by (dimensionless).
+        $ref: "#/$defs/positive"
 
   hand:
     description: The simulated experimenter (sims.experimenter.ExperimenterParams).
