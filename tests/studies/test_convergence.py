@@ -184,3 +184,29 @@ def test_a_tiny_batch_runs_every_seed_and_reduces_it(config):
     assert set(rows["direction"]) == {"+x", "+y", "-x", "-y"}
     assert (rows["status"] == "ok").all() and rows["stopped_s"].isna().all()
     assert (rows["substeps"] == 2).all() and (rows["peak_force_n"] > 0).all()
+
+
+def test_settings_are_compared_as_steps_against_the_largest():
+    """Batches at one step made with two solver settings: the table reads the setting where
+    the step table reads the step, the largest the reference (2, 3 against 1, 2: +1 exactly)."""
+    from analysis.studies.convergence.settings import settings_table
+
+    def rows(values):
+        return pd.DataFrame(
+            {
+                "setup": "B",
+                "experiment": "sec5",
+                "case": "C",
+                "substeps": 4,
+                "seed": [0, 1],
+                "status": "ok",
+                "stopped_s": math.nan,
+                "direction": "+x",
+                "peak_force_n": values,
+            }
+        )
+
+    table = settings_table({20: rows([2.0, 3.0]), 50: rows([1.0, 2.0])}, 0.95)
+    row = table[(table["statistic"] == "peak_force_n +x") & (table["setting"] == 20)]
+    assert row["reference"].item() == 50 and row["difference"].item() == 1.0
+    assert not row["agrees"].item()  # the same shift in both seeds: no interval holds 0
