@@ -80,9 +80,22 @@ def _interrupt(work: Path, env: dict, sig: signal.Signals, rule: str, group: boo
     return proc.returncode
 
 
-@pytest.mark.parametrize("rule", ["simulate", "peaks", "stats", "simulate_study"])
+#: Each moment once and each signal at two of them: the signal's path (workflow/guards.py) does not
+#: depend on the job it lands in, and what the job leaves does not depend on the signal that
+#: stopped it (the atomic writer, tests/workflow/test_whole_outputs.py), so the four pairs cover
+#: what the eight combinations did at half their cost in CI.
+MOMENTS = [
+    ("simulate", signal.SIGTERM, False),
+    ("peaks", signal.SIGINT, True),
+    ("stats", signal.SIGTERM, False),
+    ("simulate_study", signal.SIGINT, True),
+]
+
+
 @pytest.mark.parametrize(
-    ("sig", "group"), [(signal.SIGTERM, False), (signal.SIGINT, True)], ids=["SIGTERM", "Ctrl-C"]
+    ("rule", "sig", "group"),
+    MOMENTS,
+    ids=[f"{r}-{'Ctrl-C' if g else 'SIGTERM'}" for r, _, g in MOMENTS],
 )
 def test_an_interrupted_run_finishes_identically_when_rerun(tmp_path, reference, sig, group, rule):
     expected, _ = reference
