@@ -41,8 +41,11 @@ def _drift_counts(iterations: int, substeps: int) -> list[float]:
 
 
 @pytest.mark.parametrize("substeps", [4, 16])
-def test_a_stuck_arm_stays_stuck_with_enough_solver_iterations(substeps):
-    assert max(_drift_counts(50, substeps)) < 1e-3
+def test_a_stuck_arm_stays_stuck_with_the_configured_solver_iterations(substeps):
+    """Measured 2026-12-20: no drift at all from 20 iterations (15 leave 1e-4 count/s)."""
+    iterations = load()["setup_b"]["plant"]["solver_inner_iterations"]
+    assert iterations >= 20
+    assert max(_drift_counts(iterations, substeps)) < 1e-3
 
 
 def test_ten_solver_iterations_let_a_stuck_arm_creep_in_proportion_to_the_step():

@@ -105,8 +105,8 @@ setup_b:
     motor_peak_torque_nm: [0.764, 0.764, 0.764] # [datasheet] 80 W servos (Sec. 2.1) in Yaskawa's Σ-II series, whose sizes 30–750 W (SGMAH) are all rated at 3000 min⁻¹ with an instantaneous peak of 3 × the rated torque: 80 W / 314 rad/s = 0.255 N m rated, 0.764 N m peak (arithmetic on the datasheet's rule; no 80 W size is in the table); × the reduction at the link (76, 171, 92 N m)
     viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # [chosen] a straight symmetric Φ equal to the Coulomb level at 1 rad/s
     gravity_m_per_s2: 9.81                     # [constant] standard gravity
-    solver_inner_iterations: 10                # [chosen] Bullet's default 1 lets the held arm creep by counts (docs/model.md)
-    physics_substeps: 4                        # [chosen] chosen by the convergence check (docs/model.md): 2 diverges for case C; C alone is not converged at 4
+    solver_inner_iterations: 50                # [chosen] Bullet's inner iterations for the three coupled friction motors: a held arm sticks exactly from 20 (10 let it creep 0.10 count/s, 15 1e-4: tests/physics/test_solver_iterations.py), and with 10 case C's −x peaks at 4 substeps were 93 N against 19 at 32 (the convergence study); 50 gives 2.5× that margin, and with it the 4-substep C −x agrees with 32's over 32 seeds (docs/model.md, "The physics step"); it costs a Setup B session about 17 % more CPU than 10
+    physics_substeps: 4                        # [chosen] kept: at 8 seeds the convergence study finds no step below 32 whose every statistic agrees with 32's, on either setup, and the differences at 4 are CD +x −0.53 N (one seed sd) and α_H's hold velocity +14 µm/s (0.08 %); the step is open (docs/model.md, "The physics step")
   compensator:
     stiffness_nm_per_rad: 5.0e+4               # K, Sec. 5.2
     alpha_per_s: 20.0                          # α, Sec. 5.2

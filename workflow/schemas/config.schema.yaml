@@ -499,11 +499,11 @@ properties:
             $ref: "#/$defs/nonnegative"
             default: 9.81
           solver_inner_iterations:
-            description: "Bullet's numNonContactInnerIterations, for the coupled friction motors; at most 100 (chosen: 10 already holds the arm without creep)."
+            description: "Bullet's numNonContactInnerIterations, for the coupled friction motors; at most 100 (chosen: the cost grows with them, and from 20 a held arm does not creep)."
             type: integer
             minimum: 1
             maximum: 100
-            default: 10
+            default: 50
           physics_substeps:
             description: PyBullet steps per control period (the drive springs are applied at each); at most 64 (chosen, as Setup A's).
             type: integer
