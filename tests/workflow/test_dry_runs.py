@@ -38,8 +38,8 @@ def test_dry_run_of_the_convergence_study_is_consistent():
     counts = _job_counts("convergence", "--forceall")
     ids = batch_ids(load())
     sessions = [i for i in ids if "/identify/" not in i]
-    assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 4 * 8)
-    assert counts["convergence_identify"] == str(len(ids) - len(sessions)) == str(2 * 4)
+    assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 5 * 8)
+    assert counts["convergence_identify"] == str(len(ids) - len(sessions)) == str(2 * 5)
     assert counts["convergence_table"] == counts["convergence_figure"] == "1"
 
 

@@ -215,7 +215,7 @@ guidelines:                              # the paper's future work (sims.studies
     alpha_high_per_s: [50.0, 500.0, 2000.0]
 
 convergence:                             # the physics step's convergence study (sims.studies.convergence, analysis.studies.convergence; docs/model.md "The physics step"; `snakemake convergence`)
-  substeps: [4, 8, 16, 32]               # chosen: physics steps a 1 ms tick, h = 0.25 ms (today's) and h/2, h/4, h/8: an ensemble at each, the finest the reference (fixed-step dry friction converges at best at first order, so a difference that halves with h is convergence)
+  substeps: [2, 4, 8, 16, 32]            # chosen: physics steps a 1 ms tick, h = 0.25 ms (today's), 2h (the coarser candidate) and h/2, h/4, h/8: an ensemble at each, the finest the reference (fixed-step dry friction converges at best at first order, so a difference that halves with h is convergence)
   seeds: 8                               # chosen: session seeds 0–7 at every step, the session the unit of replication (a chaotic session's windows are not independent); 8 gives a paired t over seeds 7 degrees of freedom
   sec5_cycles: 8                         # chosen: a Sec. 5 session cut from 30 to 8 cycles (8 windows a direction, a session mean): the study's 160 Sec. 5 sessions a setup cost about a quarter, and the seed ensemble, not the windows, carries the statistics
   cases: [NC, C, CD, P, PD]              # Sec. 5's cases, every one checked
