@@ -41,7 +41,7 @@ from pathlib import Path
 
 from sims.config import load
 from sims.numerics import SUFFIX, platform, recorded
-from sims.studies import coverage_by_sampling, outcome_path, sample, study_ids
+from sims.studies import coverage_by_sampling, outcome_path, sample, stale_outcomes, study_ids
 from sims.studies.guidelines import SWEEPS, batch_points
 
 #: Job-seconds of one panel member's, realism variant's or engines configuration on this kind of
@@ -263,7 +263,13 @@ def main() -> None:
     args = parser.parse_args()
     config = load()
     root = Path(args.results)
-    ids = [i for i in study_ids(config) if (root / outcome_path(i)).is_file()]
+    stale = stale_outcomes(config, str(root))
+    if stale:
+        print(
+            f"studies: {len(stale)} committed configurations are listed stale in "
+            f"{root / 'stale.txt'} (made under an earlier model, regenerated next): not rechecked"
+        )
+    ids = [i for i in study_ids(config) if (root / outcome_path(i)).is_file() and i not in stale]
     costs = {i: cost_s(config, i) for i in ids}
     cores = os.cpu_count() or 1
     unknown = sorted(set(args.include) - set(ids))

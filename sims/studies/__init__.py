@@ -65,6 +65,7 @@ __all__ = [
     "read_outcome",
     "realism_ids",
     "sample",
+    "stale_outcomes",
     "study_ids",
 ]
 
@@ -247,6 +248,7 @@ def check_outcomes(config: Mapping) -> None:
     from pathlib import Path
 
     root = config.get("results_dir", "results")
+    stale_outcomes(config, root)  # a bad line of the stale list is named here too
     for config_id in study_ids(config):
         path = f"{root}/{outcome_path(config_id)}"
         if not Path(path).is_file():
@@ -255,6 +257,37 @@ def check_outcomes(config: Mapping) -> None:
             read_outcome(path)
         else:
             check_csv(path)
+
+
+#: The committed outcomes known to be made under an earlier model than the committed code's, one
+#: id a line with the reason after ``#`` (beside the results root): listed while a regeneration
+#: that outlasts a session is under way, so that CI does not hold them to today's code and the
+#: tables made from them say which they are.
+STALE_FILE = "stale.txt"
+
+
+def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
+    """{id: reason} of :data:`STALE_FILE` under the results root (empty without one); an id
+    that names no committed configuration is an error naming the line."""
+    from pathlib import Path
+
+    root = root or config.get("results_dir", "results")
+    path = Path(root) / STALE_FILE
+    if not path.is_file():
+        return {}
+    known = set(study_ids(config))
+    out = {}
+    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
+        config_id, _, reason = (part.strip() for part in line.partition("#"))
+        if not config_id:
+            continue
+        if config_id not in known:
+            raise UserError(
+                f"{path}, line {n}: {config_id!r} is not a study configuration (e.g. panel/m07); "
+                "each line is an id of sims.studies.study_ids, then an optional # reason"
+            )
+        out[config_id] = reason
+    return out
 
 
 def study_ids(config: Mapping) -> list[str]:

@@ -1,0 +1,39 @@
+"""The list of committed outcomes made under an earlier model (sims.studies.stale_outcomes)."""
+
+import pytest
+
+from sims.config import load
+from sims.errors import UserError
+from sims.studies import stale_outcomes
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load()
+
+
+def test_the_stale_list_reads_ids_and_reasons(tmp_path, config):
+    (tmp_path / "stale.txt").write_text(
+        "panel/m18   # before the rig's limits\n\nguidelines/m01/B_K\n", encoding="utf-8"
+    )
+    stale = stale_outcomes(config, str(tmp_path))
+    assert stale == {"panel/m18": "before the rig's limits", "guidelines/m01/B_K": ""}
+
+
+def test_a_stale_id_that_names_no_configuration_is_refused_naming_the_line(tmp_path, config):
+    (tmp_path / "stale.txt").write_text("panel/m18\npanel/m99  # no such member\n")
+    with pytest.raises(UserError, match="line 2: 'panel/m99' is not a study configuration"):
+        stale_outcomes(config, str(tmp_path))
+
+
+def test_no_list_no_stale_outcomes(tmp_path, config):
+    assert stale_outcomes(config, str(tmp_path)) == {}
+
+
+def test_the_committed_list_names_committed_outcomes(config):
+    from pathlib import Path
+
+    from sims.studies import outcome_path
+
+    for config_id in stale_outcomes(config):
+        assert Path("results", outcome_path(config_id)).is_file(), config_id
