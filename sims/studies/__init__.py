@@ -268,23 +268,27 @@ STALE_FILE = "stale.txt"
 
 def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
     """{id: reason} of :data:`STALE_FILE` under the results root (empty without one); an id
-    that names no committed configuration is an error naming the line."""
+    whose committed outcome is not there is an error naming the line (the ids are the outcomes'
+    paths, not the current config's: ``--config seeds=[1]`` changes the engines study's ids)."""
     from pathlib import Path
 
     root = root or config.get("results_dir", "results")
     path = Path(root) / STALE_FILE
     if not path.is_file():
         return {}
-    known = set(study_ids(config))
     out = {}
     for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
         config_id, _, reason = (part.strip() for part in line.partition("#"))
         if not config_id:
             continue
-        if config_id not in known:
+        try:
+            committed = (Path(root) / outcome_path(config_id)).is_file()
+        except KeyError:
+            committed = False
+        if not committed:
             raise UserError(
-                f"{path}, line {n}: {config_id!r} is not a study configuration (e.g. panel/m07); "
-                "each line is an id of sims.studies.study_ids, then an optional # reason"
+                f"{path}, line {n}: {config_id!r} names no committed outcome under {root} (e.g. "
+                "panel/m07); each line is a study configuration's id, then an optional # reason"
             )
         out[config_id] = reason
     return out

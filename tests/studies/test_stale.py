@@ -12,7 +12,17 @@ def config():
     return load()
 
 
+def _outcomes(root, *ids):
+    from sims.studies import outcome_path
+
+    for config_id in ids:
+        path = root / outcome_path(config_id)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text("{}")
+
+
 def test_the_stale_list_reads_ids_and_reasons(tmp_path, config):
+    _outcomes(tmp_path, "panel/m18", "guidelines/m01/B_K")
     (tmp_path / "stale.txt").write_text(
         "panel/m18   # before the rig's limits\n\nguidelines/m01/B_K\n", encoding="utf-8"
     )
@@ -20,9 +30,13 @@ def test_the_stale_list_reads_ids_and_reasons(tmp_path, config):
     assert stale == {"panel/m18": "before the rig's limits", "guidelines/m01/B_K": ""}
 
 
-def test_a_stale_id_that_names_no_configuration_is_refused_naming_the_line(tmp_path, config):
-    (tmp_path / "stale.txt").write_text("panel/m18\npanel/m99  # no such member\n")
-    with pytest.raises(UserError, match="line 2: 'panel/m99' is not a study configuration"):
+@pytest.mark.parametrize("bad", ["panel/m99", "nostudy/x"])
+def test_a_stale_id_that_names_no_committed_outcome_is_refused_naming_the_line(
+    tmp_path, config, bad
+):
+    _outcomes(tmp_path, "panel/m18")
+    (tmp_path / "stale.txt").write_text(f"panel/m18\n{bad}  # no such outcome\n")
+    with pytest.raises(UserError, match=f"line 2: '{bad}' names no committed outcome"):
         stale_outcomes(config, str(tmp_path))
 
 
