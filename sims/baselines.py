@@ -119,9 +119,8 @@ class CoulombViscous(_Logged):
         n = len(friction)
         self._laws = tuple(friction)
         self._vb = _check("v_b", boundary_velocity, n, "> 0", lambda x: x > 0)
-        self._velocity = VelocityEstimator(time_step_s, tuple(velocity_filter_s))
-        if len(velocity_filter_s) != n:
-            raise ValueError(f"tau_v has {len(velocity_filter_s)} entries; one per joint ({n})")
+        tau = _check("tau_v", velocity_filter_s, n, "≥ 0 (s)", lambda x: x >= 0)
+        self._velocity = VelocityEstimator(time_step_s, tau)
         self.time_step_s = time_step_s
         self.reset([0.0] * n)
 
@@ -184,9 +183,8 @@ class LuGreObserver(_Logged):
         self._laws = tuple(friction)
         self._sigma0 = _check("sigma0", stiffness, n, "> 0", lambda x: x > 0)
         self._sigma1 = _check("sigma1", damping, n, "≥ 0", lambda x: x >= 0)
-        if len(velocity_filter_s) != n:
-            raise ValueError(f"tau_v has {len(velocity_filter_s)} entries; one per joint ({n})")
-        self._velocity = VelocityEstimator(time_step_s, tuple(velocity_filter_s))
+        tau = _check("tau_v", velocity_filter_s, n, "≥ 0 (s)", lambda x: x >= 0)
+        self._velocity = VelocityEstimator(time_step_s, tau)
         self.time_step_s = time_step_s
         self.reset([0.0] * n)
 
