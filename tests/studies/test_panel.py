@@ -63,15 +63,18 @@ def test_draws_are_reproducible_within_their_ranges_and_change_with_the_seed(con
 
 
 REFERENCE = load()
+REFERENCE_MEMBER = P.draw_members(REFERENCE)[0]
 
 
-@settings(max_examples=25, deadline=None)
+# 8 examples: each draw optimises a Latin hypercube (about 1 s); the ranges are held by
+# construction, so more examples buy little
+@settings(max_examples=8, deadline=None)
 @given(seed=st.integers(0, 2**31), members=st.integers(1, 40))
 def test_any_panel_draws_inside_the_ranges_with_member_0_the_reference(seed, members):
     config = copy.deepcopy(REFERENCE)
     config["panel"].update(seed=seed, members=members)
     drawn = P.draw_members(config)
-    assert len(drawn) == members and drawn[0] == P.draw_members(REFERENCE)[0]
+    assert len(drawn) == members and drawn[0] == REFERENCE_MEMBER
     ranges = config["panel"]["parameters"]
     for member in drawn[1:]:
         for name, value in member.items():

@@ -291,8 +291,9 @@ def test_the_workflows_checks_refuse_a_bad_config(config, named):
         check_workflow_config(base)
 
 
-#: One case of each check, through Snakemake itself, in the default run (all of them: -m workflow).
-WORKFLOW_CLI_CASES = ("seeds-duplicate", "panel-range-empty", "guidelines-members")
+#: One case through Snakemake itself in the default run (all of them: -m workflow); every case
+#: reaches check_workflow_config directly in the default run (above).
+WORKFLOW_CLI_CASES = ("seeds-duplicate",)
 
 
 @pytest.mark.parametrize(
@@ -331,6 +332,7 @@ def test_an_unwritable_results_dir_is_refused_before_any_job(tmp_path):
     check_workflow_paths(creatable, project="/")
 
 
+@pytest.mark.workflow
 def test_an_interpreter_path_with_a_space_is_refused_in_one_line(tmp_path):
     """Snakemake 9.27.1 starts a script job as ``<python> '<script>'`` with the interpreter
     unquoted: a clone whose .venv sits under a path with a space would fail every job with exit
@@ -345,8 +347,19 @@ def test_an_interpreter_path_with_a_space_is_refused_in_one_line(tmp_path):
 
 
 def test_seeds_typed_on_the_command_line_are_accepted():
-    """Snakemake passes ``--config seeds=[1]`` as strings; the workflow reads them as integers."""
-    cmd = [sys.executable, "-m", "snakemake", "-n", "--cores", "1", "--config", "seeds=[1]"]
+    """Snakemake passes ``--config seeds=[1]`` as strings; the workflow reads them as integers
+    (the paper target's DAG: the default target's adds the studies, 17 s, and nothing here)."""
+    cmd = [
+        sys.executable,
+        "-m",
+        "snakemake",
+        "-n",
+        "paper",
+        "--cores",
+        "1",
+        "--config",
+        "seeds=[1]",
+    ]
     done = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr[-1500:]
     assert "seed1.mcap" in done.stdout

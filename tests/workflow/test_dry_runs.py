@@ -1,15 +1,19 @@
 """The workflow's dry runs (``snakemake -n``) of each target on the default config: the jobs each
-would run are the ones its study defines (the default run; the smoke run end to end is
-tests/workflow/test_workflow.py's)."""
+would run are the ones its study defines. The paper's is in the default run; the studies' (5 to
+16 s each, most of the default run's critical path) behind the marker ``workflow``, which CI runs
+(the smoke run end to end is tests/workflow/test_workflow.py's)."""
 
 import re
 import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.workflow
 def test_dry_run_of_the_guidelines_is_consistent():
     """The default guidelines: one batch job per batch of sims.studies.guidelines.batch_ids."""
     from sims.config import load
@@ -28,6 +32,7 @@ def test_dry_run_of_the_guidelines_is_consistent():
     assert "guidelines_table" in counts or "Nothing to be done" in done.stdout + done.stderr
 
 
+@pytest.mark.workflow
 def test_dry_run_of_the_convergence_study_is_consistent():
     """`snakemake -n convergence`: one batch job per batch of sims.studies.convergence.batch_ids
     (each setup's cases at each step, and its identification at each step), then the tables and
@@ -64,6 +69,7 @@ def _job_counts(*args):
     return dict(re.findall(r"^(\w+)\s+(\d+)$", done.stdout, flags=re.M))
 
 
+@pytest.mark.workflow
 def test_dry_run_of_the_panel_is_consistent():
     """The default target runs the panel in one DAG: every drawn member's sessions are
     simulate jobs (M − 1 members × 16 sessions), with their own identification, tables and claims;
@@ -84,6 +90,7 @@ def test_dry_run_of_the_panel_is_consistent():
     assert paper["paper_claims"] == "1" and "claims" not in paper
 
 
+@pytest.mark.workflow
 def test_dry_run_of_the_engines_target_is_consistent():
     """`snakemake -n engines`: every engine and seed but the reference's own is a configuration
     whose sessions and claims are jobs of the DAG; one outcome each, then the tables and the
@@ -94,6 +101,7 @@ def test_dry_run_of_the_engines_target_is_consistent():
     assert counts["engines_table"] == counts["engines_figure"] == "1"
 
 
+@pytest.mark.workflow
 def test_dry_run_of_the_realism_target_is_consistent():
     """`snakemake -n realism`: each variant but ``all`` (the reference itself) is a configuration
     whose sessions and claims are jobs of the DAG, then the table and the figure."""

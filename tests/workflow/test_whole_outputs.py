@@ -65,12 +65,14 @@ def _run_until_writing(tmp_path, sig):
     return out, proc.returncode
 
 
+@pytest.mark.workflow  # a session as a process, killed: CI runs it (-m workflow)
 def test_sigterm_during_the_write_leaves_nothing(tmp_path):
     _, status = _run_until_writing(tmp_path, signal.SIGTERM)
     assert status != 0
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.workflow
 def test_a_killed_write_is_cleared_by_the_next_run(tmp_path):
     out, status = _run_until_writing(tmp_path, signal.SIGKILL)
     assert status == -signal.SIGKILL

@@ -1,7 +1,7 @@
 """The workflow's smoke run end to end, in a temporary directory and run from another one
 (``--snakefile``/``--directory``): behind the marker ``workflow`` (CI runs it, ``uv run pytest -m
-workflow``); the dry runs are checked in the default run (the docs' tables:
-tests/unit/test_docs.py)."""
+workflow``); the paper's dry run is checked in the default run, the studies' under the same
+marker (tests/workflow/test_dry_runs.py)."""
 
 import os
 import subprocess
