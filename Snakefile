@@ -36,6 +36,9 @@
 #   results/tables/guidelines{,_points}.csv, saw{,_ttests}.csv   the guidelines and PD_saw vs PD
 #   results/figures/guidelines_{maps,curves}.{png,pdf}, saw.{png,pdf}
 #
+#   results/tables/baselines_{summary,ttests}.csv, figures/baselines.{png,pdf}   PD against the
+#                                                field's compensators (config baseline_cases), paper-style
+#
 #   results/convergence/<setup>/<experiment>/<case>/s<k>.csv   one case's seed ensemble at k physics
 #                                                steps a tick, reduced to rows (committed: the batch's
 #                                                outcome); <setup>/identify/s<k>.csv the identification at k
@@ -47,8 +50,8 @@
 # configuration's results root as the wildcard {root} (workflow/rules/common.smk), so every
 # member's sessions are simulate jobs of this one DAG (no nested Snakemake).
 #
-# Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone),
-# claims, panel, fig03, fig04, fig06 ... fig11, tables; realism (the claims under
+# Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone,
+# with PD against the baselines), claims, panel, fig03, fig04, fig06 ... fig11, tables, baselines; realism (the claims under
 # each realism knob, five more configurations: not part of all); engines (the paper-style run on
 # PyBullet and MuJoCo with several seeds, sims.studies.engines: not part of all); guidelines (the paper's future work, issue
 # 18: sweeps and the saw-wave dither; not part of all); convergence (the physics step's seed
@@ -111,6 +114,7 @@ include: "workflow/rules/realism.smk"
 include: "workflow/rules/guidelines.smk"
 include: "workflow/rules/engines.smk"
 include: "workflow/rules/convergence.smk"
+include: "workflow/rules/baselines.smk"
 
 
 PAPER = [
@@ -120,6 +124,7 @@ PAPER = [
     reference("tables/identified_vs_true.csv"),
     reference("tables/claims_paper.csv"),
     *[figure(f"fig{n:02d}") for n in (3, 4, 6, 7, 8, 9, 10, 11)],
+    *BASELINES,
 ]
 
 
@@ -149,6 +154,12 @@ rule panel:
         figure("panel_correlation"),
         figure("panel_share"),
         reference("tables/panel_dependence_validation.csv"),
+
+
+rule baselines:
+    """PD against the field's compensators on the reference's sessions: the tables and the figure."""
+    input:
+        BASELINES,
 
 
 rule realism:

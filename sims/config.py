@@ -136,7 +136,8 @@ def _window_checks(config: Mapping) -> None:
 
 
 def _analysis_checks(config: Mapping) -> None:
-    """What the workflow's figures need beyond the sessions: their windows inside the sessions."""
+    """What the workflow's figures need beyond the sessions: their windows inside the sessions;
+    and PD, with which the baselines are compared, among the cases, the baselines not."""
     exp, sec6 = config["experiment"], config.get("sec6", {})
     n_cycles, n_moves = exp["n_cycles"], sec6.get("n_movements", 10)
     figures = config.get("figures", {})
@@ -151,10 +152,22 @@ def _analysis_checks(config: Mapping) -> None:
                 f"config key figures.{key}: {first} is not allowed: the figure shows "
                 f"{per_window} window(s) from it, and the session has {total} (0…{total - 1})"
             )
+    baselines = config.get("baseline_cases", [])
+    if baselines and "PD" not in config["cases"]:
+        raise ConfigError(
+            f"config key baseline_cases: {baselines} is not allowed without PD in cases "
+            f"({config['cases']}): each baseline is compared with PD"
+        )
+    both = [c for c in baselines if c in config["cases"]]
+    if both:
+        raise ConfigError(
+            f"config key baseline_cases: {both[0]} is not allowed: it is in cases too, and its "
+            "sessions and peaks would be made twice"
+        )
 
 
 #: Keys whose values are text by the schema: never read as numbers by :func:`coerce_cli_values`.
-_TEXT_KEYS = {"results_dir", "cases", "sec6_cases", "friction_source"}
+_TEXT_KEYS = {"results_dir", "cases", "sec6_cases", "baseline_cases", "friction_source"}
 
 
 def coerce_cli_values(config: dict) -> dict:

@@ -22,6 +22,7 @@ from analysis.docs.tables import (
     sec5_ttests_markdown,
     sec6_summary_markdown,
 )
+from analysis.studies.baselines import markdown as baselines_markdown
 from analysis.studies.engines import claims_markdown as engines_claims_markdown
 from analysis.studies.engines import peaks_markdown as engines_peaks_markdown
 from analysis.studies.guidelines.tables import guidelines_markdown, saw_markdown
@@ -90,6 +91,13 @@ BLOCKS = {
         "docs/panel.md",
         lambda: dependence_validation_markdown(
             pd.read_csv(TABLES / "panel_dependence_validation.csv")
+        ),
+    ),
+    "baselines": (
+        "docs/baselines.md",
+        lambda: baselines_markdown(
+            pd.read_csv(TABLES / "baselines_summary.csv"),
+            pd.read_csv(TABLES / "baselines_ttests.csv", keep_default_na=False, na_values=[""]),
         ),
     ),
     "engines-claims": (

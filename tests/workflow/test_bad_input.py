@@ -263,6 +263,9 @@ WORKFLOW_CASES = [
         ["guidelines={grids: {dither_frequency_hz: [15, 500]}}"],
         "guidelines.grids.dither_frequency_hz",
     ),
+    ("baselines-without-pd", ["cases=[NC,C]"], "baseline_cases: ['CV', 'LuGre', 'DOB']"),
+    ("baseline-also-a-case", ["cases=[NC,PD,DOB]"], "baseline_cases: DOB is not allowed"),
+    ("baseline-unknown", ["baseline_cases=[PID]"], "baseline_cases"),
     ("engine-unknown", ["engine=bullet"], "engine: 'bullet' is not one of"),
     ("engines-one-seed", ["engines={seeds: [0]}"], "engines.seeds"),
     (

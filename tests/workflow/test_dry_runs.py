@@ -78,7 +78,8 @@ def test_dry_run_of_the_panel_is_consistent():
 
     config = load()
     n = config["panel"]["members"]
-    sessions = 2 * (len(config["cases"]) + len(config["sec6_cases"])) * len(config["seeds"])
+    cases = [*config["cases"], *config["sec6_cases"], *config["baseline_cases"]]
+    sessions = 2 * len(cases) * len(config["seeds"])
     counts = _job_counts("--forceall")
     assert counts["simulate"] == str(sessions)
     assert counts["simulate_study"] == str((n - 1) * 2 * 8)
@@ -88,6 +89,9 @@ def test_dry_run_of_the_panel_is_consistent():
     paper = _job_counts("paper", "--forceall")
     assert not any(rule.startswith("panel") or rule.endswith("_study") for rule in paper)
     assert paper["paper_claims"] == "1" and "claims" not in paper
+    # PD against the baselines is part of the paper-style run: a peaks job a setup and seed
+    assert paper["baseline_peaks"] == str(2 * len(config["seeds"]))
+    assert paper["baselines_table"] == paper["baselines_figure"] == "1"
 
 
 @pytest.mark.workflow

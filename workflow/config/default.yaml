@@ -10,6 +10,7 @@ results_dir: results        # the committed full run (the smoke run writes to re
 seeds: [0]                    # one session per case: 30 cycles give the paper's n = 30 windows a direction
 cases: [NC, C, CD, P, PD]     # Sec. 5
 sec6_cases: [alpha_N, alpha_H, algFC2]  # Sec. 6.2
+baseline_cases: [CV, LuGre, DOB]  # chosen: the field's compensators (docs/baselines.md), run in the paper-style run beside the five and compared with PD; not yet over the panel
 control_period_s: 0.001       # T, Sec. 5 ("T = 0.001 s")
 engine: pybullet              # chosen: the engine every committed result but the engines study ran on (mujoco: docs/engines.md)
 

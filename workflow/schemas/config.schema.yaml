@@ -38,6 +38,14 @@ properties:
     minItems: 1
     uniqueItems: true
     default: [NC, C, CD, P, PD]
+  baseline_cases:
+    description: >
+      The field's compensators (sims.baselines) run in the paper-style run's Sec. 5 experiment
+      beside `cases`, each compared with PD (analysis.studies.baselines); [] for none.
+    type: array
+    items: {enum: [CV, LuGre, DOB]}
+    uniqueItems: true
+    default: [CV, LuGre, DOB]
   sec6_cases:
     description: Cases of Sec. 6.2 to run.
     type: array
