@@ -13,6 +13,7 @@
 #   results/tables/<setup>_sec6_{metrics,summary,ttests}.csv   the same for Sec. 6.2
 #   results/tables/identified_vs_true.csv        identified against true friction
 #   results/figures/figNN.{png,pdf}              one figure per target (fig03, fig04, fig06, ...)
+#   results/figures/plants.{png,pdf}             the two plants as simulated (sims.pictures.plants)
 #   results/tables/claims_paper.{csv,md}, claims_quantities.csv   the claims checked paper-style on
 #                                                this run (analysis.claims), and what each measured
 #   results/panel/m<k>/                          panel member k's configuration (sims.studies): the same
@@ -51,7 +52,8 @@
 # member's sessions are simulate jobs of this one DAG (no nested Snakemake).
 #
 # Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone,
-# with PD against the baselines), claims, panel, fig03, fig04, fig06 ... fig11, tables, baselines; realism (the claims under
+# with PD against the baselines), claims, panel, fig03, fig04, fig06 ... fig11, tables, baselines,
+# plants_figure; realism (the claims under
 # each realism knob, five more configurations: not part of all); engines (the paper-style run on
 # PyBullet and MuJoCo with several seeds, sims.studies.engines: not part of all); guidelines (the paper's future work, issue
 # 18: sweeps and the saw-wave dither; not part of all); convergence (the physics step's seed
@@ -125,6 +127,7 @@ PAPER = [
     reference("tables/claims_paper.csv"),
     *[figure(f"fig{n:02d}") for n in (3, 4, 6, 7, 8, 9, 10, 11)],
     *BASELINES,
+    *figure("plants"),
 ]
 
 

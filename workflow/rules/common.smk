@@ -71,9 +71,10 @@ def _code(package):
 #: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
 #: analysis stages are downstream of the simulations, so a sims edit reruns them too). Made from
 #: folders, never from lists of files: a new module joins the set of the folder it is put in.
-#: - the sessions: sims/ but its studies/ folder (sims/foxglove_layout.py, the Foxglove layout, counts: it
+#: - the sessions: sims/ but its studies/ and pictures/ folders (sims/foxglove_layout.py, the Foxglove layout, counts: it
 #:   follows the log's channels; the studies derive configurations, whose values
-#:   reach the jobs through their parameters, so editing a study reruns only what it changes);
+#:   reach the jobs through their parameters, so editing a study reruns only what it changes;
+#:   the plants' pictures are drawn by no session);
 #: - a configuration's claims: analysis/ but its studies/ (the studies' own tables), figures/
 #:   (drawing only) and docs/ (the docs' tables: no rule runs them);
 #: - a guidelines batch: both, with the sweeps' definitions and their reduction to rows (the
@@ -87,7 +88,7 @@ def _outside(paths, root, *folders):
     return [p for p in paths if Path(p).relative_to(root).parts[0] not in folders]
 
 
-SIMS_CODE = _outside(_code(sims), SIMS_ROOT, "studies")
+SIMS_CODE = _outside(_code(sims), SIMS_ROOT, "studies", "pictures")
 ANALYSIS_CODE = _code(analysis)
 CLAIMS_CODE = _outside(ANALYSIS_CODE, ANALYSIS_ROOT, "studies", "figures", "docs")
 BATCH_CODE = [

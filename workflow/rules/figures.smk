@@ -130,3 +130,21 @@ rule fig11:
         window_s=config["experiment"]["window_s"],
     script:
         "../scripts/fig11.py"
+
+
+rule plants_figure:
+    """The two plants as the simulation builds them, rendered by PyBullet (sims.pictures.plants):
+    the grip, the force sensor's axes and the experimenter's motion labelled."""
+    input:
+        sims=code("sims"),
+        pictures=sorted(str(p) for p in (SIMS_ROOT / "pictures").glob("*.py")),
+        code=code("analysis"),
+    output:
+        png=report(reference("figures/plants.png"), caption="../report/plants.rst", category="Setups"),
+        pdf=reference("figures/plants.pdf"),
+    log:
+        reference("figures/plants.log"),
+    params:
+        config=sim_config(),
+    script:
+        "../scripts/plants_figure.py"
