@@ -31,8 +31,12 @@ def smoke_work(tmp_path_factory):
     stale.parent.mkdir(parents=True)
     stale.write_bytes(b"half a log")
     os.utime(stale, (time.time() - 3600, time.time() - 3600))
-    targets = ([], ["guidelines"], ["engines"], ["convergence"])
-    for extra in (*targets, ["--report", "results-smoke/report.html"]):
+    # one DAG for the four targets, so both cores stay busy to its end (four runs in turn spent
+    # each one's tail on one core), then the report, which Snakemake makes in a run of its own
+    for extra in (
+        ["all", "guidelines", "engines", "convergence"],
+        ["--report", "results-smoke/report.html"],
+    ):
         # a target before --configfile, which takes every word after it
         cmd = [*smoke[:3], *extra, *smoke[3:], "-q", "rules"]
         done = subprocess.run(cmd, cwd=work, env=env, capture_output=True, text=True)
@@ -55,7 +59,17 @@ def test_a_stale_temporary_is_removed_when_the_workflow_starts(smoke):
 
 @workflow
 def test_every_target_exists(smoke):
-    for name in ["fig03", "fig04", "fig06", "fig07", "fig08", "fig09", "fig10", "fig11"]:
+    for name in [
+        "fig03",
+        "fig04",
+        "fig06",
+        "fig07",
+        "fig08",
+        "fig09",
+        "fig10",
+        "fig11",
+        "baselines",
+    ]:
         for ext in ("png", "pdf"):
             path = smoke / "figures" / f"{name}.{ext}"
             assert path.stat().st_size > 10_000, path
@@ -82,6 +96,20 @@ def test_every_target_exists(smoke):
             assert (smoke / "runs" / setup / "sec5" / case / "seed0.log").exists()
         for case in ["alpha_N", "alpha_H", "algFC2"]:
             assert (smoke / "runs" / setup / "sec6" / case / "seed0.mcap").exists()
+
+
+@workflow
+def test_pd_is_compared_with_every_baseline_in_every_direction(smoke):
+    from analysis.studies.baselines import OUTCOMES
+
+    summary = pd.read_csv(smoke / "tables" / "baselines_summary.csv")
+    ttests = pd.read_csv(smoke / "tables" / "baselines_ttests.csv", keep_default_na=False)
+    assert sorted(set(summary["case"])) == sorted(["PD", "CV", "LuGre", "DOB"])
+    assert len(ttests) == 3 * (2 + 4)  # baselines × directions (A: ±x; B: ±x, ±y)
+    assert set(ttests["outcome"]) <= set(OUTCOMES)
+    for setup in "AB":
+        for case in ["CV", "LuGre", "DOB"]:
+            assert (smoke / "runs" / setup / "sec5" / case / "seed0.mcap").exists()
 
 
 @workflow
