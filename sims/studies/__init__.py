@@ -81,7 +81,8 @@ def check_workflow_config(config: dict) -> None:
     the schema and the keys' relations (:func:`sims.config.validate`, after reading the numbers
     Snakemake's ``--config`` passes as strings, and integral floats where integers are asked
     for as those integers), the panel's ranges and members
-    (:func:`sims.studies.panel.check_panel`) and the guidelines
+    (:func:`sims.studies.panel.check_panel`), the realism variants
+    (:func:`sims.studies.realism.check_realism`) and the guidelines
     (:func:`sims.studies.guidelines.check_guidelines`).
 
     Raises
@@ -93,9 +94,11 @@ def check_workflow_config(config: dict) -> None:
     from sims.studies.convergence import check_convergence
     from sims.studies.guidelines import check_guidelines
     from sims.studies.panel import check_panel
+    from sims.studies.realism import check_realism
 
     validate(coerce_integers(coerce_cli_values(config)), workflow=True)
     check_panel(config)
+    check_realism(config)
     check_guidelines(config)
     check_convergence(config)
 

@@ -6,7 +6,8 @@ compensator's model family:
 
 - ``stiction``: breakaway levels above the Coulomb levels, the Stribeck curve (off: S = F);
 - ``delay``: the actuation delay of one control period (off: 0);
-- ``sensor``: the force sensor's noise and bandwidth (off: no noise, no filtering);
+- ``sensor``: the force sensor's noise and bandwidth (off: no noise, no filtering; its rated
+  range stays, a limit of the rig);
 - ``model_error``: Setup B's gravity model with its masses off by 5 % (off: a perfect copy);
 - ``load``: Setup B's load-dependent friction, the gears' friction growing with the torques they
   carry (off: every share 0);
@@ -24,7 +25,7 @@ from collections.abc import Callable, Mapping
 
 from sims.config import ConfigError
 
-__all__ = ["KNOBS", "VARIANTS", "variant_config"]
+__all__ = ["KNOBS", "VARIANTS", "check_realism", "variant_config"]
 
 
 def _stiction_off(config: dict) -> None:
@@ -40,7 +41,9 @@ def _delay_off(config: dict) -> None:
 
 
 def _sensor_off(config: dict) -> None:
-    config["force_sensor"] = {"noise_sd_n": 0.0, "bandwidth_hz": 1.0e6}
+    # the rated range stays: it is the rig's limit (docs/model.md "The rig's limits"), not a
+    # realism knob
+    config["force_sensor"] = {**config["force_sensor"], "noise_sd_n": 0.0, "bandwidth_hz": 1.0e6}
 
 
 def _model_error_off(config: dict) -> None:
@@ -89,3 +92,15 @@ def variant_config(config: Mapping, variant: str) -> dict:
             if knob != variant:
                 switch_off(out)
     return out
+
+
+def check_realism(config: Mapping) -> None:
+    """Raise :class:`ConfigError` if a variant's config is not one the simulation can run
+    (naming the variant and its key): before any job, as the panel's members are checked."""
+    from sims.config import validate
+
+    for variant in VARIANTS:
+        try:
+            validate(variant_config(config, variant))
+        except ConfigError as e:
+            raise ConfigError(f"realism variant {variant}: {e}") from None

@@ -1,6 +1,7 @@
 """The studies' configurations and CI's sample of them: ids, derivation,
 aliases, the reproducible sample and its coverage."""
 
+import copy
 import re
 
 import pytest
@@ -141,3 +142,22 @@ def test_coverage_by_sampling_known_answers():
     costs = {**costs, "x/0": 5.0}
     _, share = coverage_by_sampling(ids, 5.0, costs)
     assert share["x/0"] < min(share[i] for i in ids[1:])
+
+
+def test_every_realism_variant_is_a_config_the_simulation_runs(config, monkeypatch):
+    """Each variant validates, the ideal sensor keeping its rated range (a rig limit, not a
+    realism knob: the range dropped once, and every variant but two failed its first job); a
+    variant that does not is refused naming it, before any job."""
+    from sims.config import ConfigError
+    from sims.studies import check_workflow_config, realism
+
+    for variant in VARIANTS:
+        assert variant_config(config, variant)["force_sensor"]["range_n"] == 250.0
+    check_workflow_config(copy.deepcopy(config))
+
+    def drop_the_range(c):
+        c["force_sensor"] = {"noise_sd_n": 0.0, "bandwidth_hz": 1.0e6}
+
+    monkeypatch.setitem(realism.KNOBS, "sensor", drop_the_range)
+    with pytest.raises(ConfigError, match="realism variant ideal: config key force_sensor"):
+        check_workflow_config(copy.deepcopy(config))
