@@ -23,10 +23,13 @@ import pandas as pd
 from scipy import stats
 
 from analysis.stats import stars, summarize
+from analysis.verdict_rules import Comparison, lower
 
 __all__ = [
     "ALPHA",
     "OUTCOMES",
+    "claims",
+    "claims_markdown",
     "compare_with",
     "holm",
     "make_tables",
@@ -149,15 +152,52 @@ def _outcome(row: Mapping, reference: str) -> str:
     return "no difference"
 
 
+def claims(comparisons: pd.DataFrame) -> pd.DataFrame:
+    """One claim a setup and baseline, "PD's force peaks are smaller than <baseline>'s", checked
+    by the paper's comparison rule (:func:`analysis.verdict_rules.lower`) on Holm's p: it holds
+    where PD is below in every direction (significantly, or the baseline alone was stopped), does
+    not hold where PD is above in one (significantly, or PD alone was stopped), else is
+    inconclusive (two stopped cases are not told apart)."""
+    rows = []
+    for (setup, baseline), group in comparisons.groupby(["setup", "baseline"], sort=False):
+        records = group.to_dict("records")
+        found = [
+            Comparison(
+                r["direction"],
+                "PD",
+                baseline,
+                r["mean_pd"],
+                r["mean_baseline"],
+                {"holm": r["p_holm"]},
+                tuple(str(r["stopped"]).split()) if r["stopped"] == r["stopped"] else (),
+            )
+            for r in records
+        ]
+        rows.append(
+            {
+                "id": f"B-{setup}-{baseline}",
+                "setup": setup,
+                "baseline": baseline,
+                "claim": f"Setup {setup}: PD's force peaks are smaller than {baseline}'s",
+                "rule": f"PD below {baseline} in every direction, Holm p < {ALPHA}",
+                "verdict": lower(found, p_hold=ALPHA, p_against=ALPHA, test="holm"),
+                "measured": "; ".join(f"{r['direction']}: {r['outcome']}" for r in records),
+            }
+        )
+    return pd.DataFrame(rows)
+
+
 def make_tables(
     peak_csvs: Sequence[str],
     logs: Sequence[str],
     baselines: Sequence[str],
     summary_out: str,
     comparisons_out: str,
+    claims_out: str,
 ) -> None:
-    """The summary and the comparisons of the per-session peak tables ``peak_csvs`` (PD's and the
-    baselines'), the stops read from the sessions' ``logs``; each table written whole."""
+    """The summary, the comparisons and the claims of the per-session peak tables ``peak_csvs``
+    (PD's and the baselines'), the stops read from the sessions' ``logs``; each table written
+    whole."""
     from analysis.claims import stopped_sessions
     from sims.files import write_csv
 
@@ -166,6 +206,7 @@ def make_tables(
     write_csv(summary_with_stops(peaks, stopped), summary_out, index=False, float_format="%.6g")
     comparisons = compare_with(peaks, baselines, stopped)
     write_csv(comparisons, comparisons_out, index=False, float_format="%.6g")
+    write_csv(claims(comparisons), claims_out, index=False)
 
 
 def markdown(summary: pd.DataFrame, comparisons: pd.DataFrame) -> str:
@@ -192,4 +233,12 @@ def markdown(summary: pd.DataFrame, comparisons: pd.DataFrame) -> str:
             f"{cell(r['setup'], 'PD', r['direction'])} | "
             f"{cell(r['setup'], r['baseline'], r['direction'])} | {diff} | {p} | {r['outcome']} |"
         )
+    return "\n".join(lines) + "\n"
+
+
+def claims_markdown(table: pd.DataFrame) -> str:
+    """docs/baselines.md's claims: one row a setup and baseline, its verdict and per direction."""
+    lines = ["| id | claim | verdict | per direction |", "|---|---|---|---|"]
+    for r in table.to_dict("records"):
+        lines.append(f"| {r['id']} | {r['claim']} | **{r['verdict']}** | {r['measured']} |")
     return "\n".join(lines) + "\n"

@@ -148,3 +148,41 @@ def test_a_case_stopped_before_a_window_in_a_direction_has_its_row_with_n_0():
     assert summary.loc[("DOB", "-x"), "stopped_s"] == 2.0
     out = compare_with(peaks, ["DOB"], stops).set_index("direction")
     assert out.loc["-x", "outcome"] == "PD smaller"  # by the stop, with no window to test
+
+
+def test_a_claim_holds_only_where_pd_is_below_in_every_direction():
+    """B-<setup>-<baseline> by the paper's rule on Holm's p: below everywhere holds, above
+    somewhere does not hold, a tie somewhere is inconclusive, a stopped baseline is the larger."""
+    from analysis.studies.baselines import claims
+
+    peaks = _peaks(
+        {
+            ("PD", "+x"): 10.0,
+            ("PD", "-x"): 10.0,
+            ("CV", "+x"): 20.0,
+            ("CV", "-x"): 20.0,
+            ("LuGre", "+x"): 20.0,
+            ("LuGre", "-x"): 5.0,
+            ("DOB", "+x"): 20.0,
+            ("DOB", "-x"): 10.1,
+            ("PID", "+x"): 1.0,
+            ("PID", "-x"): 1.0,
+        }
+    )
+    stops = pd.DataFrame(
+        [
+            {
+                "setup": "A",
+                "experiment": "sec5",
+                "case": "PID",
+                "seed": 0,
+                "time_s": 1.0,
+                "reason": "force",
+            }
+        ]
+    )
+    table = claims(compare_with(peaks, ["CV", "LuGre", "DOB", "PID"], stops)).set_index("id")
+    assert table.loc["B-A-CV", "verdict"] == "holds"
+    assert table.loc["B-A-LuGre", "verdict"] == "does not hold"
+    assert table.loc["B-A-DOB", "verdict"] == "inconclusive"
+    assert table.loc["B-A-PID", "verdict"] == "holds"  # its recorded windows lower, but stopped

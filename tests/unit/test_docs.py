@@ -22,6 +22,7 @@ from analysis.docs.tables import (
     sec5_ttests_markdown,
     sec6_summary_markdown,
 )
+from analysis.studies.baselines import claims_markdown as baselines_claims_markdown
 from analysis.studies.baselines import markdown as baselines_markdown
 from analysis.studies.engines import claims_markdown as engines_claims_markdown
 from analysis.studies.engines import peaks_markdown as engines_peaks_markdown
@@ -98,6 +99,12 @@ BLOCKS = {
         lambda: baselines_markdown(
             pd.read_csv(TABLES / "baselines_summary.csv"),
             pd.read_csv(TABLES / "baselines_ttests.csv", keep_default_na=False, na_values=[""]),
+        ),
+    ),
+    "baselines-claims": (
+        "docs/baselines.md",
+        lambda: baselines_claims_markdown(
+            pd.read_csv(TABLES / "baselines_claims.csv", keep_default_na=False)
         ),
     ),
     "engines-claims": (

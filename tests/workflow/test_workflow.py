@@ -101,12 +101,15 @@ def test_every_target_exists(smoke):
 @workflow
 def test_pd_is_compared_with_every_baseline_in_every_direction(smoke):
     from analysis.studies.baselines import OUTCOMES
+    from analysis.verdict_rules import VERDICTS
 
     summary = pd.read_csv(smoke / "tables" / "baselines_summary.csv")
     ttests = pd.read_csv(smoke / "tables" / "baselines_ttests.csv", keep_default_na=False)
     assert sorted(set(summary["case"])) == sorted(["PD", "CV", "LuGre", "DOB"])
     assert len(ttests) == 3 * (2 + 4)  # baselines × directions (A: ±x; B: ±x, ±y)
     assert set(ttests["outcome"]) <= set(OUTCOMES)
+    claims = pd.read_csv(smoke / "tables" / "baselines_claims.csv", keep_default_na=False)
+    assert len(claims) == 2 * 3 and set(claims["verdict"]) <= set(VERDICTS)
     for setup in "AB":
         for case in ["CV", "LuGre", "DOB"]:
             assert (smoke / "runs" / setup / "sec5" / case / "seed0.mcap").exists()

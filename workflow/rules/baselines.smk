@@ -36,8 +36,9 @@ rule baseline_peaks:
 
 
 rule baselines_table:
-    """PD against each baseline per setup and direction: the summary with the stops, and the
-    Holm-corrected t-tests with their outcomes (analysis.studies.baselines)."""
+    """PD against each baseline per setup and direction: the summary with the stops, the
+    Holm-corrected t-tests with their outcomes, and the claims "PD's force peaks are smaller than
+    <baseline>'s" (analysis.studies.baselines)."""
     input:
         peaks=baselines_inputs("peaks"),
         logs=baselines_inputs("logs"),
@@ -45,6 +46,7 @@ rule baselines_table:
     output:
         summary=report(reference("tables/baselines_summary.csv"), caption="../report/baselines.rst", category="Baselines"),
         comparisons=report(reference("tables/baselines_ttests.csv"), caption="../report/baselines.rst", category="Baselines"),
+        claims=report(reference("tables/baselines_claims.csv"), caption="../report/baselines.rst", category="Baselines"),
     log:
         reference("tables/baselines.log"),
     params:
@@ -70,7 +72,12 @@ rule baselines_figure:
 
 #: The baselines' outputs, part of the paper-style run (none where baseline_cases is empty).
 BASELINES = (
-    [reference("tables/baselines_summary.csv"), reference("tables/baselines_ttests.csv"), *figure("baselines")]
+    [
+        reference("tables/baselines_summary.csv"),
+        reference("tables/baselines_ttests.csv"),
+        reference("tables/baselines_claims.csv"),
+        *figure("baselines"),
+    ]
     if config["baseline_cases"]
     else []
 )

@@ -7,4 +7,6 @@ from sims.log import damaged_logs_removed
 start_job(snakemake.log[0])
 with damaged_logs_removed():
     i, out = snakemake.input, snakemake.output
-    make_tables(i.peaks, i.logs, snakemake.params.baselines, out.summary, out.comparisons)
+    make_tables(
+        i.peaks, i.logs, snakemake.params.baselines, out.summary, out.comparisons, out.claims
+    )
