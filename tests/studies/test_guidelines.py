@@ -242,3 +242,24 @@ def test_saw_claims_hold_when_every_member_is_lower_and_lost_members_are_named()
     rows = pd.concat([a, b], ignore_index=True)
     claims = saw_claims(point_summary(rows), rows)
     assert set(claims["panel_verdict"]) == {"inconclusive"}
+
+
+def test_a_stopped_session_is_a_row_that_says_so_and_never_vanishes():
+    """A batch row carries the lab's stop (issue 40: a stopped session is an outcome); one
+    stopped before its first window is still a row, so that its point is named, not missing
+    (it was: the regeneration's m09 B_K lost its K/K_b = 0.3 point and status said ok)."""
+    import pandas as pd
+
+    from analysis.studies.guidelines.sweep import session_rows, session_status
+
+    stop = {"stopped": {"time_s": 2.5, "reason": "grip force beyond the sensor's range"}}
+    assert session_status({}) == "ok"
+    assert session_status(stop).startswith("stopped by the lab's rule at 2.500 s: grip force")
+    head = {"member": 9, "sweep": "K", "point": 0, "stiffness_ratio": 0.3, "case": "PD", "seed": 9}
+    empty = session_rows(pd.DataFrame(), head, stop)
+    assert len(empty) == 1 and empty.iloc[0]["point"] == 0
+    assert empty.iloc[0]["status"].startswith("stopped")
+    windows = pd.DataFrame({"case": ["PD", "PD"], "seed": [9, 9], "peak_force_n": [6.2, 3.6]})
+    rows = session_rows(windows, head, stop)
+    assert list(rows["status"].str[:7]) == ["stopped"] * 2 and list(rows["point"]) == [0, 0]
+    assert list(session_rows(windows, head, {})["status"]) == ["ok", "ok"]

@@ -96,6 +96,24 @@ def _reduce(setup: str, experiment: str, config: Mapping, log) -> pd.DataFrame:
     return table
 
 
+def session_status(message: Mapping) -> str:
+    """``ok``, or the lab's stop as a batch row says it (``stopped by the lab's rule at <t> s:
+    <reason>``), from a session's ``/config`` message."""
+    stop = message.get("stopped")
+    if not stop:
+        return "ok"
+    return f"stopped by the lab's rule at {stop['time_s']:.3f} s: {stop['reason']}"
+
+
+def session_rows(table: pd.DataFrame, head: Mapping, message: Mapping) -> pd.DataFrame:
+    """A session's rows with ``head`` and its :func:`session_status`; one row of ``head`` alone
+    where the session has none (stopped before its first window), so that no point vanishes."""
+    status = session_status(message)
+    if table.empty:
+        return pd.DataFrame([{**head, "status": status}])
+    return table.assign(**{k: v for k, v in head.items() if k not in table}, status=status)
+
+
 def batch_table(
     config: Mapping,
     member: int,
@@ -105,8 +123,9 @@ def batch_table(
     progress: Callable[[str], None] = lambda _: None,
 ) -> pd.DataFrame:
     """Run every point of one batch (:mod:`sims.studies.guidelines`) in memory and return its rows:
-    the member, sweep, point index, the axes' values, ``status`` (``ok`` or why the session was
-    lost) and the session's per-window or per-movement metrics."""
+    the member, sweep, point index, the axes' values, ``status`` (``ok``, why the session was
+    lost, or when the lab's rule stopped it) and the session's per-window or per-movement
+    metrics."""
     from sims.experiment import run
     from sims.regime import RegimeError
     from sims.studies.guidelines import SWEEPS, batch_points, point_config
@@ -128,7 +147,7 @@ def batch_table(
                 frames.append(pd.DataFrame([lost]))
                 continue
             table = _reduce(setup, s.experiment, cfg, log)
-            frames.append(table.assign(**head, status="ok"))
+            frames.append(session_rows(table, {**head, "case": case, "seed": seed}, log.config))
     out = pd.concat(frames, ignore_index=True)
     first = ["member", "sweep", "point", *s.axes, "status", "setup", "case", "seed"]
     out["setup"] = setup
