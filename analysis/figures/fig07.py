@@ -3,11 +3,20 @@ with Student's t-test marks (see :mod:`analysis.figures.peakbars`)."""
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 from analysis.figures import peakbars
 
 TITLE = "Setup A: peak external force (reproduces Fig. 7)"
 
 
-def from_tables(summary_csv: str, ttests_csv: str, png: str, pdf: str | None = None) -> None:
-    """Draw the figure from the workflow's summary and t-test tables."""
-    peakbars.from_tables("A", TITLE, summary_csv, ttests_csv, png, pdf)
+def from_tables(
+    summary_csv: str,
+    ttests_csv: str,
+    png: str,
+    pdf: str | None = None,
+    stopped: Mapping[str, float] | None = None,
+) -> None:
+    """Draw the figure from the workflow's summary and t-test tables; ``stopped``: case → when
+    the lab's rule stopped its session (s)."""
+    peakbars.from_tables("A", TITLE, summary_csv, ttests_csv, png, pdf, stopped)

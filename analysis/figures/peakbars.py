@@ -7,6 +7,8 @@ dither lower the force?), and PD against each other case.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -32,8 +34,12 @@ def draw(
     png: str,
     pdf: str | None,
     title: str,
+    stopped: Mapping[str, float] | None = None,
 ) -> None:
-    """Bars from :func:`analysis.stats.summarize`, marks from :func:`analysis.stats.compare`."""
+    """Bars from :func:`analysis.stats.summarize`, marks from :func:`analysis.stats.compare`; a
+    case in ``stopped`` (case → when the lab's rule stopped its session, s) is hatched and says
+    so: its bar is the windows recorded before the stop (docs/claims.md)."""
+    stopped = stopped or {}
     style.use()
     directions = list(dict.fromkeys(summary["direction"]))
     cases = list(dict.fromkeys(summary["case"]))
@@ -44,13 +50,25 @@ def draw(
     for ax, direction in zip(axes[0], directions, strict=True):
         s = summary[summary["direction"] == direction].set_index("case").reindex(cases)
         x = np.arange(len(cases))
-        ax.bar(
+        bars = ax.bar(
             x,
             s["mean"],
             yerr=s["sd"],
             capsize=3,
             color=[style.CASE_COLORS.get(c, "k") for c in cases],
         )
+        for xi, case in zip(x, cases, strict=True):
+            if case in stopped:
+                bars[xi].set_hatch("//")
+                ax.text(
+                    xi,
+                    top * 0.02,
+                    f"stopped {stopped[case]:.1f} s",
+                    rotation=90,
+                    ha="center",
+                    va="bottom",
+                    fontsize=6,
+                )
         ax.set_xticks(x, cases)
         ax.set_title(f"direction {direction}")
         level = top * 1.05
@@ -72,9 +90,16 @@ def draw(
 
 
 def from_tables(
-    setup: str, title: str, summary_csv: str, ttests_csv: str, png: str, pdf: str | None = None
+    setup: str,
+    title: str,
+    summary_csv: str,
+    ttests_csv: str,
+    png: str,
+    pdf: str | None = None,
+    stopped: Mapping[str, float] | None = None,
 ) -> None:
     """Draw one setup's chart from the workflow's summary and t-test tables."""
     summary = pd.read_csv(summary_csv)
     ttests = pd.read_csv(ttests_csv)
-    draw(summary[summary["setup"] == setup], ttests[ttests["setup"] == setup], png, pdf, title)
+    s, t = summary[summary["setup"] == setup], ttests[ttests["setup"] == setup]
+    draw(s, t, png, pdf, title, stopped)

@@ -52,6 +52,7 @@ rule fig07:
     input:
         summary=reference("tables/A_summary.csv"),
         ttests=reference("tables/A_ttests.csv"),
+        logs=runs("A"),  # their /config: which sessions the lab's rule stopped
         code=code("analysis"),
     output:
         png=report(reference("figures/fig07.png"), caption="../report/fig07.rst", category="Setup A"),
@@ -84,6 +85,7 @@ rule fig09:
     input:
         summary=reference("tables/B_summary.csv"),
         ttests=reference("tables/B_ttests.csv"),
+        logs=runs("B"),  # their /config: which sessions the lab's rule stopped
         code=code("analysis"),
     output:
         png=report(reference("figures/fig09.png"), caption="../report/fig09.rst", category="Setup B"),
