@@ -152,8 +152,9 @@ def test_the_panel_ran_with_its_logs_removed(smoke):
 
 @workflow
 def test_the_guidelines_ran_on_both_members(smoke):
-    """The smoke guidelines: every batch, table and figure; member 0's saw comparison re-ran PD
-    and got the paper-style run's peaks exactly (the same session, in memory)."""
+    """The smoke guidelines: every batch, table and figure, every row that is not ok saying why;
+    member 0's saw comparison re-ran PD and got the paper-style run's peaks exactly (the same
+    session, in memory)."""
     import yaml
 
     from sims.config import load
@@ -166,7 +167,9 @@ def test_the_guidelines_ran_on_both_members(smoke):
     for member, setup, sweep in batch_ids(config):
         rows = pd.read_csv(smoke / "guidelines" / f"m{member}" / f"{setup}_{sweep}.csv")
         lost = rows.loc[rows["status"] != "ok", "status"]
-        assert lost.str.contains("physical regime|identified").all(), set(lost)
+        # lost (the physical regime, the identification) or stopped by the lab's rule (4a86f20)
+        why = "physical regime|identified|stopped by the lab's rule"
+        assert lost.str.contains(why).all(), set(lost)
         assert (rows["member"] == int(member)).all() and (rows["setup"] == setup).all()
     assert {m for m, _, _ in batch_ids(config)} == {"00", "01"}
     points = pd.read_csv(smoke / "tables" / "guidelines_points.csv")
