@@ -189,6 +189,14 @@ def _committed(results: Path, relative: str, damage) -> Path:
     return path
 
 
+def _mid_row(text: str) -> str:
+    """``text`` cut mid-row: after the first field of the row that follows its middle (a cut at
+    the middle itself can fall on a row's end, which leaves a shorter but whole table: it did
+    once the realism outcomes were regenerated)."""
+    start = text.index("\n", len(text) // 2) + 1
+    return text[: text.index(",", start) + 1]
+
+
 @pytest.mark.parametrize(
     ("relative", "damage", "named"),
     [
@@ -196,7 +204,7 @@ def _committed(results: Path, relative: str, damage) -> Path:
         ("panel/m05/outcome.json", lambda t: "{}", "lacks the key(s) member, status"),
         ("panel/m05/outcome.json", lambda t: "[]", "does not hold a JSON object"),
         ("engines/mujoco/s1/outcome.json", lambda t: t[:-40], "is not readable JSON"),
-        ("realism/load/tables/claims_paper.csv", lambda t: t[: len(t) // 2], "fields"),
+        ("realism/load/tables/claims_paper.csv", lambda t: _mid_row(t), "fields"),
         ("guidelines/m00/A_K.csv", lambda t: "", "is empty"),
     ],
     ids=["cut", "empty-object", "a-list", "engines-cut", "realism-cut", "guidelines-empty"],
