@@ -141,6 +141,7 @@ rule all:
         figure("panel_correlation"),
         figure("panel_share"),
         reference("tables/panel_dependence_validation.csv"),
+        PANEL_BASELINES,
 
 
 rule paper:
@@ -157,6 +158,7 @@ rule panel:
         figure("panel_correlation"),
         figure("panel_share"),
         reference("tables/panel_dependence_validation.csv"),
+        PANEL_BASELINES,
 
 
 rule baselines:

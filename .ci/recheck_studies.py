@@ -68,6 +68,9 @@ DERIVED = [
     "tables/realism.csv",
     "tables/engines.csv",
     "tables/engines_peaks.csv",
+    "tables/panel_baselines_members.csv",
+    "tables/panel_baselines.csv",
+    "tables/panel_baselines_claims.csv",
 ]
 #: The same for the convergence study (where all of its batches are committed).
 DERIVED_CONVERGENCE = [
@@ -86,6 +89,7 @@ DERIVED_RULES = [
     "code_digest",
     "panel_outcome",
     "panel_table",
+    "panel_baselines_table",
     "panel_dependence_validation",
     "claims",
     "realism_table",
@@ -139,12 +143,25 @@ def _convergence_cost_s(config: dict, config_id: str) -> float:
     return config["convergence"]["seeds"] * simulated * SESSION_S_PER_S[setup] * scale
 
 
+def _baselines_cost_s(config: dict) -> float:
+    """A panel member's Sec. 5 sessions of the baselines (config baseline_cases), both setups:
+    their simulated time × the setup's cost (not in CONFIGURATION_S, measured before them)."""
+    total = 0.0
+    for setup in ("A", "B"):
+        beats = {"A": 2, "B": 4}[setup] * config["experiment"]["n_cycles"]
+        simulated = config["hand"]["lead_in_s"] + beats / config["hand"]["metronome_hz"]
+        total += simulated * SESSION_S_PER_S[setup]
+    return len(config["baseline_cases"]) * total
+
+
 def cost_s(config: dict, config_id: str) -> float:
     """The estimated job-seconds of regenerating one configuration's outcome."""
     if config_id.startswith("guidelines/"):
         return _batch_cost_s(config, config_id)
     if config_id.startswith("convergence/"):
         return _convergence_cost_s(config, config_id)
+    if config_id.startswith("panel/"):
+        return CONFIGURATION_S + _baselines_cost_s(config)
     return CONFIGURATION_S
 
 

@@ -7,16 +7,17 @@ One configuration's Sec. 5 peaks, PD beside each baseline, per setup and directi
 - **comparisons**: PD against each baseline in each direction, Student's t-test over the windows
   (as the paper's), its p-values Holm-corrected over the setup's family (every baseline ×
   direction), and the outcome by the claims' rules (docs/claims.md): a stopped case counts as the
-  larger against one that completed; two stopped cases are not told apart.
+  larger against one that completed; two stopped cases are not told apart; a case whose session
+  left the physical regime (a study's, :mod:`sims.regime`) makes the comparison ``lost``.
 
 The unit of replication is the window of one session per case, as in the paper's own tests: the
 p-values say how far one experimenter's sessions on one device differ, not how any experimenter's
-would.
+would. Over the panel (:mod:`analysis.studies.panel.baselines`) the unit is the member.
 """
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Collection, Mapping, Sequence
 
 import numpy as np
 import pandas as pd
@@ -32,6 +33,7 @@ __all__ = [
     "claims_markdown",
     "compare_with",
     "holm",
+    "lost_cases",
     "make_tables",
     "markdown",
     "summary_with_stops",
@@ -40,7 +42,7 @@ __all__ = [
 #: The family-wise level of the comparisons (chosen: the paper's 0.05).
 ALPHA = 0.05
 #: The outcomes of one comparison, as its table writes them.
-OUTCOMES = ("PD smaller", "baseline smaller", "no difference", "both stopped")
+OUTCOMES = ("PD smaller", "baseline smaller", "no difference", "both stopped", "lost")
 
 
 def holm(p: Sequence[float]) -> np.ndarray:
@@ -92,17 +94,33 @@ def _stops(stopped: pd.DataFrame) -> dict[tuple[str, str], float]:
     return sec5.groupby(["setup", "case"])["time_s"].min().to_dict()
 
 
+def lost_cases(logs: Sequence[str]) -> set[tuple[str, str]]:
+    """The (setup, case) of the Sec. 5 sessions among ``logs`` that left the physical regime
+    (the ``lost`` entry of their ``/config``: a study's sessions only)."""
+    from sims.log import read_log
+
+    out = set()
+    for path in logs:
+        config, _ = read_log(path, [])
+        if config.get("lost") and config["experiment"] == "sec5":
+            out.add((config["setup"], config["case"]))
+    return out
+
+
 def compare_with(
     peaks: pd.DataFrame,
     baselines: Sequence[str],
     stopped: pd.DataFrame,
     reference: str = "PD",
+    lost: Collection[tuple[str, str]] = (),
 ) -> pd.DataFrame:
     """``reference`` against each of ``baselines`` per setup and direction (module docstring).
 
     Columns: setup, direction, baseline, mean_pd, mean_baseline, difference (PD − baseline, N),
-    t, p_student, p_holm (over the setup's comparisons that have a t-test and no stopped case),
-    stars (of p_holm), stopped (the cases whose session was stopped) and outcome (:data:`OUTCOMES`).
+    t, p_student, p_holm (over the setup's comparisons that have a t-test and no stopped or lost
+    case), stars (of p_holm), stopped (the cases whose session was stopped), lost (the cases
+    whose session left the physical regime, of ``lost``: (setup, case) pairs) and outcome
+    (:data:`OUTCOMES`).
     """
     stops = _stops(stopped)
     rows = []
@@ -110,6 +128,7 @@ def compare_with(
         first = len(rows)
         for baseline in baselines:
             halted = [c for c in (reference, baseline) if (setup, c) in stops]
+            gone = [c for c in (reference, baseline) if (setup, c) in lost]
             for direction, group in by_setup.groupby("direction", sort=False):
                 a = group.loc[group["case"] == reference, "peak_force_n"].to_numpy()
                 b = group.loc[group["case"] == baseline, "peak_force_n"].to_numpy()
@@ -125,9 +144,10 @@ def compare_with(
                         "t": test.statistic if test else np.nan,
                         "p_student": test.pvalue if test else np.nan,
                         "stopped": " ".join(halted),
+                        "lost": " ".join(gone),
                     }
                 )
-        family = [i for i in range(first, len(rows)) if not rows[i]["stopped"]]
+        family = [i for i in range(first, len(rows)) if not rows[i]["stopped"] + rows[i]["lost"]]
         family = [i for i in family if rows[i]["p_student"] == rows[i]["p_student"]]
         adjusted = holm([rows[i]["p_student"] for i in family])
         for i, p in zip(family, adjusted, strict=True):
@@ -142,6 +162,8 @@ def compare_with(
 
 
 def _outcome(row: Mapping, reference: str) -> str:
+    if row["lost"]:
+        return "lost"
     halted = row["stopped"].split()
     if len(halted) == 2:
         return "both stopped"
@@ -157,10 +179,12 @@ def claims(comparisons: pd.DataFrame) -> pd.DataFrame:
     by the paper's comparison rule (:func:`analysis.verdict_rules.lower`) on Holm's p: it holds
     where PD is below in every direction (significantly, or the baseline alone was stopped), does
     not hold where PD is above in one (significantly, or PD alone was stopped), else is
-    inconclusive (two stopped cases are not told apart)."""
+    inconclusive (two stopped cases are not told apart); ``lost`` where a compared session left
+    the physical regime."""
     rows = []
     for (setup, baseline), group in comparisons.groupby(["setup", "baseline"], sort=False):
         records = group.to_dict("records")
+        lost = any(isinstance(r.get("lost"), str) and r["lost"] for r in records)
         found = [
             Comparison(
                 r["direction"],
@@ -180,7 +204,7 @@ def claims(comparisons: pd.DataFrame) -> pd.DataFrame:
                 "baseline": baseline,
                 "claim": f"Setup {setup}: PD's force peaks are smaller than {baseline}'s",
                 "rule": f"PD below {baseline} in every direction, Holm p < {ALPHA}",
-                "verdict": lower(found, p_hold=ALPHA, p_against=ALPHA, test="holm"),
+                "verdict": "lost" if lost else lower(found, ALPHA, ALPHA, test="holm"),
                 "measured": "; ".join(f"{r['direction']}: {r['outcome']}" for r in records),
             }
         )
@@ -204,7 +228,7 @@ def make_tables(
     peaks = pd.concat([pd.read_csv(p) for p in peak_csvs], ignore_index=True)
     stopped = stopped_sessions(logs)
     write_csv(summary_with_stops(peaks, stopped), summary_out, index=False, float_format="%.6g")
-    comparisons = compare_with(peaks, baselines, stopped)
+    comparisons = compare_with(peaks, baselines, stopped, lost=lost_cases(logs))
     write_csv(comparisons, comparisons_out, index=False, float_format="%.6g")
     write_csv(claims(comparisons), claims_out, index=False)
 

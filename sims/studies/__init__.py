@@ -186,7 +186,9 @@ def guideline_ids(config: Mapping) -> list[str]:
 
 
 #: The keys a committed JSON outcome has, by study (sims.studies.panel.outcome_from_tables,
-#: analysis.studies.engines.outcome).
+#: analysis.studies.engines.outcome); a member's ``baselines`` and ``baseline_verdicts`` are
+#: optional (outcomes made before the baselines joined the panel: the panel's baselines tables
+#: count the members that have them).
 OUTCOME_KEYS = {
     "panel": ("member", "status", "lost", "verdicts", "quantities"),
     "engines": ("engine", "seed", "verdicts", "sessions"),

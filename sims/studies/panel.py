@@ -28,7 +28,6 @@ from __future__ import annotations
 
 import copy
 import functools
-import json
 import math
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
@@ -37,9 +36,11 @@ import numpy as np
 from scipy.stats import qmc
 
 from sims.config import ConfigError
+from sims.studies.outcomes import BASELINE_COLUMNS, outcome_from_tables, write_outcome
 from sims.studies.tuning import tune_to_device
 
 __all__ = [
+    "BASELINE_COLUMNS",
     "PARAMETERS",
     "Parameter",
     "check_panel",
@@ -345,45 +346,3 @@ def members_frame(members: Sequence[Mapping[str, float]]):
     frame.insert(0, "seed", [member_seed(k) for k in range(len(members))])
     frame.insert(0, "member", np.arange(len(members)))
     return frame
-
-
-def outcome_from_tables(member: int, claims_csv: str, quantities_csv: str) -> dict:
-    """A member's outcome: its verdicts (id, verdict) and measured inequalities, read from its
-    paper-style claims tables. ``status``: ``complete``, or ``lost`` and which sessions
-    (``lost B sec6``, ``lost A sec5, B sec6``) where the claims reading them were lost (a session
-    of that setup and experiment left the physical regime: those claims' verdict ``lost``);
-    ``lost`` lists what was lost, one entry per setup and experiment (those claims' ``why``);
-    ``stopped`` the sessions the lab's stop rule ended that a claim compared (``B sec5 PD``):
-    outcomes, read by the claims as docs/claims.md says."""
-    import pandas as pd
-
-    claims = pd.read_csv(claims_csv, keep_default_na=False, dtype={"section": str})
-    quantities = pd.read_csv(quantities_csv, keep_default_na=False)
-    lost_rows = claims[claims["verdict"] == "lost"]
-    sessions = sorted(
-        {f"{c} sec{s[0]}" for c, s in zip(lost_rows["setup"], lost_rows["section"], strict=True)}
-    )
-    reasons = list(dict.fromkeys(w.removeprefix("lost the device: ") for w in lost_rows["why"]))
-    where = claims.set_index("id")[["setup", "section"]]
-    stopped = sorted(
-        {
-            f"{where.at[i, 'setup']} sec{where.at[i, 'section'][0]} {case}"
-            for i, cases in zip(quantities["id"], quantities["stopped"], strict=True)
-            for case in filter(None, str(cases).split(", "))
-        }
-    )
-    return {
-        "member": member,
-        "status": "lost " + ", ".join(sessions) if sessions else "complete",
-        "lost": reasons,
-        "stopped": stopped,
-        "verdicts": claims[["id", "verdict"]].to_dict("records"),
-        "quantities": quantities.to_dict("records"),
-    }
-
-
-def write_outcome(outcome: Mapping, path: str) -> None:
-    """Write a member's outcome as JSON (whole or not at all)."""
-    from sims.files import write_text
-
-    write_text(path, json.dumps(outcome, indent=1, sort_keys=True) + "\n")

@@ -8,7 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from analysis.claims.measurement import STOPPED_COLUMNS
-from analysis.studies.baselines import compare_with, holm, summary_with_stops
+from analysis.studies.baselines import claims, compare_with, holm, summary_with_stops
+from analysis.studies.panel.baselines import panel_claims, panel_comparisons
 
 NO_STOPS = pd.DataFrame(columns=STOPPED_COLUMNS)
 
@@ -186,3 +187,106 @@ def test_a_claim_holds_only_where_pd_is_below_in_every_direction():
     assert table.loc["B-A-LuGre", "verdict"] == "does not hold"
     assert table.loc["B-A-DOB", "verdict"] == "inconclusive"
     assert table.loc["B-A-PID", "verdict"] == "holds"  # its recorded windows lower, but stopped
+
+
+def test_a_lost_case_makes_the_comparison_lost_and_leaves_the_family():
+    peaks = _peaks({("PD", "+x"): 10.0, ("CV", "+x"): 20.0, ("DOB", "+x"): 30.0})
+    out = compare_with(peaks, ["CV", "DOB"], NO_STOPS, lost={("A", "DOB")})
+    row = out.set_index("baseline")
+    assert row.at["DOB", "outcome"] == "lost" and row.at["DOB", "lost"] == "DOB"
+    assert np.isnan(row.at["DOB", "p_holm"])
+    # CV alone in the family: Holm leaves its p as it is
+    assert row.at["CV", "p_holm"] == pytest.approx(row.at["CV", "p_student"])
+    assert claims(out).set_index("baseline").at["DOB", "verdict"] == "lost"
+
+
+def _member(member: int, diffs: dict[str, float], stopped: str = "", verdict: str = "holds"):
+    """A member's outcome: PD 20 N minus ``diffs`` below CV, per direction."""
+    return {
+        "member": member,
+        "baselines": [
+            {
+                "setup": "A",
+                "direction": d,
+                "baseline": "CV",
+                "mean_pd": 20.0 - diff,
+                "mean_baseline": 20.0,
+                "stopped": stopped,
+                "lost": "",
+                "outcome": "PD smaller",
+            }
+            for d, diff in diffs.items()
+        ],
+        "baseline_verdicts": [{"id": "B-A-CV", "verdict": verdict}],
+    }
+
+
+def test_over_the_panel_the_paired_test_is_over_members_and_holm_per_setup():
+    """Eight members, PD below CV by 1…8 N on +x (a paired t of mean 4.5, sd 2.449: t = 5.196,
+    7 dof, two-sided p = 0.00126, scipy.stats.ttest_rel) and by ±1 N on -x (no difference)."""
+    members = [_member(k, {"+x": float(k), "-x": 1.0 if k % 2 else -1.0}) for k in range(1, 9)]
+    out = panel_comparisons(members).set_index("direction")
+    assert out.at["+x", "n_paired"] == 8
+    assert out.at["+x", "difference_n"] == pytest.approx(-4.5)
+    assert out.at["+x", "p_paired_t"] == pytest.approx(0.00126, rel=0.01)
+    assert out.at["-x", "p_paired_t"] == pytest.approx(1.0)
+    raw = out["p_paired_t"].to_numpy()
+    assert out["p_holm"].to_numpy() == pytest.approx(holm(raw))
+    assert out.at["+x", "outcome"] == "PD smaller" and out.at["-x", "outcome"] == "no difference"
+    table = panel_claims(members, panel_comparisons(members)).iloc[0]
+    assert table["id"] == "B-A-CV" and table["n_holds"] == 8 and table["n_members"] == 8
+    assert table["panel_verdict"] == "inconclusive"  # -x goes neither way
+    assert table["deciding"].startswith("-x")
+
+
+def test_over_the_panel_a_member_without_a_window_is_counted_not_paired():
+    members = [_member(k, {"+x": float(k)}) for k in range(1, 6)]
+    members.append(_member(6, {"+x": 0.0}, stopped="CV"))
+    members[-1]["baselines"][0]["mean_baseline"] = None  # stopped before its first window
+    out = panel_comparisons(members).iloc[0]
+    assert (out["n_members"], out["n_paired"], out["n_stopped"]) == (6, 5, 1)
+    assert panel_claims(members, panel_comparisons(members)).iloc[0]["panel_verdict"] == "holds"
+
+
+def test_an_outcome_made_before_the_baselines_joined_is_not_counted():
+    members = [_member(k, {"+x": float(k)}) for k in range(1, 4)]
+    members.append({"member": 4})
+    assert panel_comparisons(members).iloc[0]["n_members"] == 3
+
+
+def test_a_members_outcome_carries_the_comparisons_and_a_missing_mean_as_null(tmp_path):
+    """The per-configuration tables to a member's outcome (sims.studies.panel.outcome_from_tables)
+    and back to the panel's rows: a baseline stopped before its first window is null in JSON."""
+    import json
+
+    from sims.studies.panel import BASELINE_COLUMNS, outcome_from_tables
+
+    peaks = _peaks({("PD", "+x"): 10.0, ("CV", "+x"): 20.0, ("PD", "-x"): 10.0})
+    stopped = pd.DataFrame(
+        [{"setup": "A", "experiment": "sec5", "case": "CV", "seed": 0, "time_s": 2.0}],
+        columns=STOPPED_COLUMNS,
+    )
+    comparisons = compare_with(peaks, ["CV"], stopped)
+    comparisons.to_csv(tmp_path / "ttests.csv", index=False)
+    claims(comparisons).to_csv(tmp_path / "claims_b.csv", index=False)
+    pd.DataFrame(columns=["id", "setup", "section", "verdict", "why"]).to_csv(
+        tmp_path / "claims.csv", index=False
+    )
+    pd.DataFrame(
+        columns=["id", "where", "low", "high", "low_value", "high_value", "stopped"]
+    ).to_csv(tmp_path / "q.csv", index=False)
+    outcome = outcome_from_tables(
+        2,
+        tmp_path / "claims.csv",
+        tmp_path / "q.csv",
+        tmp_path / "ttests.csv",
+        tmp_path / "claims_b.csv",
+    )
+    outcome = json.loads(json.dumps(outcome, allow_nan=False))  # strict JSON: no NaN
+    rows = {r["direction"]: r for r in outcome["baselines"]}
+    assert set(rows["+x"]) == set(BASELINE_COLUMNS)
+    assert rows["-x"]["mean_baseline"] is None and rows["-x"]["stopped"] == "CV"
+    assert rows["-x"]["outcome"] == "PD smaller"
+    assert outcome["baseline_verdicts"] == [{"id": "B-A-CV", "verdict": "holds"}]
+    panel = panel_comparisons([outcome]).set_index("direction")
+    assert panel.at["-x", "n_paired"] == 0 and panel.at["+x", "n_stopped"] == 1

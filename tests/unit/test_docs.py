@@ -27,6 +27,10 @@ from analysis.studies.baselines import markdown as baselines_markdown
 from analysis.studies.engines import claims_markdown as engines_claims_markdown
 from analysis.studies.engines import peaks_markdown as engines_peaks_markdown
 from analysis.studies.guidelines.tables import guidelines_markdown, saw_markdown
+from analysis.studies.panel.baselines import (
+    panel_claims_markdown as baselines_panel_claims_markdown,
+)
+from analysis.studies.panel.baselines import panel_markdown as baselines_panel_markdown
 from analysis.studies.panel.report import (
     members_markdown,
     summary_markdown,
@@ -105,6 +109,16 @@ BLOCKS = {
         "docs/baselines.md",
         lambda: baselines_claims_markdown(
             pd.read_csv(TABLES / "baselines_claims.csv", keep_default_na=False)
+        ),
+    ),
+    "panel-baselines": (
+        "docs/baselines.md",
+        lambda: baselines_panel_markdown(pd.read_csv(TABLES / "panel_baselines.csv")),
+    ),
+    "panel-baselines-claims": (
+        "docs/baselines.md",
+        lambda: baselines_panel_claims_markdown(
+            pd.read_csv(TABLES / "panel_baselines_claims.csv", keep_default_na=False)
         ),
     ),
     "engines-claims": (

@@ -1,36 +1,43 @@
-# The field's compensators beside the paper's (config baseline_cases; docs/baselines.md): the
-# reference's Sec. 5 sessions of each baseline on both setups, their peaks, and PD against them.
+# The field's compensators beside the paper's (config baseline_cases; docs/baselines.md): the Sec. 5
+# sessions of each baseline on both setups, their peaks, and PD against them, for the reference
+# and every study configuration (a panel member's enter its outcome); the reference's figure.
 
 
 def baseline_logs(wildcards):
-    """The reference's Sec. 5 logs of the baselines, of the {setup} and {seed} in ``wildcards``."""
-    pattern = reference("runs/{setup}/sec5/{case}/seed{seed}.mcap")
-    return expand(pattern, case=config["baseline_cases"], allow_missing=True)
+    """The Sec. 5 logs of the baselines of the {root}, {setup} and {seed} in ``wildcards``."""
+    pattern = f"{wildcards.root}/runs/{wildcards.setup}/sec5/{{case}}/seed{wildcards.seed}.mcap"
+    return expand(pattern, case=cfg(wildcards)["baseline_cases"])
 
 
 def baselines_inputs(kind):
-    """PD's and the baselines' per-session peak tables (``peaks``) or logs (``logs``), both
-    setups and every seed."""
-    cases = ["PD", *config["baseline_cases"]]
-    if kind == "peaks":
-        pattern = reference("peaks/{setup}/{case}/seed{seed}.csv")
-    else:
-        pattern = reference("runs/{setup}/sec5/{case}/seed{seed}.mcap")
-    return expand(pattern, setup=["A", "B"], case=cases, seed=config["seeds"])
+    """An input function: PD's and the baselines' per-session peak tables (``peaks``) or logs
+    (``logs``) of the {root} in its wildcards, both setups and every seed."""
+
+    def inputs(wildcards):
+        c = cfg(wildcards)
+        cases = ["PD", *c["baseline_cases"]]
+        if kind == "peaks":
+            pattern = f"{wildcards.root}/peaks/{{setup}}/{{case}}/seed{{seed}}.csv"
+        else:
+            pattern = f"{wildcards.root}/runs/{{setup}}/sec5/{{case}}/seed{{seed}}.mcap"
+        return expand(pattern, setup=["A", "B"], case=cases, seed=c["seeds"])
+
+    return inputs
 
 
 rule baseline_peaks:
-    """The 1.5 s windowed force peaks of the baselines' sessions of a setup and seed, one table a
-    session (analysis.peaks; the paper's cases have theirs from rule peaks)."""
+    """The 1.5 s windowed force peaks of the baselines' sessions of a configuration, setup and
+    seed, one table a session (analysis.peaks; the paper's cases have theirs from rule peaks).
+    Every configuration has the reference's baseline_cases (the studies change none)."""
     input:
         logs=baseline_logs,
         code=code("claims"),
     output:
-        expand(reference("peaks/{setup}/{case}/seed{seed}.csv"), case=config["baseline_cases"], allow_missing=True),
+        expand(per_root("peaks/{setup}/{case}/seed{seed}.csv"), case=config["baseline_cases"], allow_missing=True),
     log:
-        reference("peaks/{setup}_seed{seed}_baselines.log"),
+        per_root("peaks/{setup}_seed{seed}_baselines.log"),
     params:
-        window_s=config["experiment"]["window_s"],
+        window_s=lambda w: cfg(w)["experiment"]["window_s"],
     script:
         "../scripts/peaks.py"
 
@@ -42,17 +49,28 @@ rule baselines_table:
     input:
         peaks=baselines_inputs("peaks"),
         logs=baselines_inputs("logs"),
-        code=code("analysis"),
+        code=code("baselines"),
     output:
-        summary=report(reference("tables/baselines_summary.csv"), caption="../report/baselines.rst", category="Baselines"),
-        comparisons=report(reference("tables/baselines_ttests.csv"), caption="../report/baselines.rst", category="Baselines"),
-        claims=report(reference("tables/baselines_claims.csv"), caption="../report/baselines.rst", category="Baselines"),
+        summary=report(per_root("tables/baselines_summary.csv"), caption="../report/baselines.rst", category="Baselines"),
+        comparisons=report(per_root("tables/baselines_ttests.csv"), caption="../report/baselines.rst", category="Baselines"),
+        claims=report(per_root("tables/baselines_claims.csv"), caption="../report/baselines.rst", category="Baselines"),
     log:
-        reference("tables/baselines.log"),
+        per_root("tables/baselines.log"),
     params:
-        baselines=config["baseline_cases"],
+        baselines=lambda w: cfg(w)["baseline_cases"],
+    wildcard_constraints:
+        root=re.escape(RESULTS),
     script:
         "../scripts/baselines_table.py"
+
+
+use rule baselines_table as baselines_table_study with:
+    output:
+        summary=per_root("tables/baselines_summary.csv"),
+        comparisons=per_root("tables/baselines_ttests.csv"),
+        claims=per_root("tables/baselines_claims.csv"),
+    wildcard_constraints:
+        root=STUDY_ROOT,
 
 
 rule baselines_figure:

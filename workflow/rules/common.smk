@@ -105,6 +105,8 @@ CONVERGENCE_CODE = [
     str(SIMS_ROOT / "studies" / "convergence.py"),
     str(ANALYSIS_ROOT / "studies" / "convergence" / "batch.py"),
 ]
+#: - the baselines' tables: the claims' code and the baselines' comparisons (not their figure).
+BASELINES_CODE = [*CLAIMS_CODE, str(ANALYSIS_ROOT / "studies" / "baselines.py")]
 #: The code sets by name: each is one digest file (workflow/rules/code.smk, sims.files.code_digest),
 #: the one code input of the rules that run it.
 CODE = {
@@ -113,6 +115,7 @@ CODE = {
     "analysis": ANALYSIS_CODE,
     "batch": BATCH_CODE,
     "convergence": CONVERGENCE_CODE,
+    "baselines": BASELINES_CODE,
 }
 #: The repository's root: the digests name the files relative to it.
 REPOSITORY = SIMS_ROOT.parent

@@ -30,21 +30,26 @@ rule panel_config:
 
 
 def member_claims(wildcards):
-    """A member's claims tables: member 0's are the paper-style run's own."""
+    """A member's claims tables, and PD against the baselines where the config has any (rule
+    baselines_table): member 0's are the paper-style run's own."""
     root = RESULTS if int(wildcards.member) == 0 else reference(f"panel/m{wildcards.member}")
-    return {
+    out = {
         "claims": f"{root}/tables/claims_paper.csv",
         "quantities": f"{root}/tables/claims_quantities.csv",
     }
+    if config["baseline_cases"]:
+        out["baselines"] = f"{root}/tables/baselines_ttests.csv"
+        out["baseline_claims"] = f"{root}/tables/baselines_claims.csv"
+    return out
 
 
 rule panel_outcome:
     """One member's outcome: its claims' verdicts and inequalities (the claims of a setup whose
-    experimenter lost the device recorded as lost). Committed: the unit that CI's sample of the
-    studies regenerates and compares."""
+    experimenter lost the device recorded as lost), and PD against the baselines. Committed: the
+    unit that CI's sample of the studies regenerates and compares."""
     input:
         unpack(member_claims),
-        code=str(SIMS_ROOT / "studies" / "panel.py"),  # sims.studies.panel.outcome_from_tables
+        code=str(SIMS_ROOT / "studies" / "outcomes.py"),  # sims.studies.outcomes.outcome_from_tables
     output:
         reference("panel/m{member}/outcome.json"),
     log:
@@ -142,3 +147,46 @@ rule panel_dependence_validation:
         ranges=config["panel"]["parameters"],
     script:
         "../scripts/panel_dependence_validation.py"
+
+
+rule panel_baselines_table:
+    """PD against each baseline over the members, paired and Holm-corrected per setup, and the
+    claims "PD's force peaks are smaller than <baseline>'s" in the panel's claims' form
+    (analysis.studies.baselines)."""
+    input:
+        outcomes=expand(reference("panel/m{member}/outcome.json"), member=PANEL_IDS),
+        code=code("analysis"),
+    output:
+        members=reference("tables/panel_baselines_members.csv"),
+        comparisons=report(reference("tables/panel_baselines.csv"), caption="../report/baselines.rst", category="Baselines"),
+        claims=report(reference("tables/panel_baselines_claims.csv"), caption="../report/baselines.rst", category="Baselines"),
+    log:
+        reference("tables/panel_baselines.log"),
+    script:
+        "../scripts/panel_baselines_table.py"
+
+
+rule panel_baselines_figure:
+    """Each member's PD − baseline per setup, baseline and direction (analysis.figures.panel_baselines)."""
+    input:
+        members=reference("tables/panel_baselines_members.csv"),
+        comparisons=reference("tables/panel_baselines.csv"),
+        code=code("analysis"),
+    output:
+        png=report(reference("figures/panel_baselines.png"), caption="../report/baselines.rst", category="Baselines"),
+        pdf=reference("figures/panel_baselines.pdf"),
+    log:
+        reference("figures/panel_baselines.log"),
+    script:
+        "../scripts/panel_baselines_figure.py"
+
+
+#: The panel's baselines outputs (none where baseline_cases is empty).
+PANEL_BASELINES = (
+    [
+        reference("tables/panel_baselines_claims.csv"),
+        *figure("panel_baselines"),
+    ]
+    if config["baseline_cases"]
+    else []
+)

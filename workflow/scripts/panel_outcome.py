@@ -5,7 +5,13 @@ from sims.numerics import record
 from sims.studies.panel import outcome_from_tables, write_outcome
 
 start_job(snakemake.log[0])
-member = int(snakemake.wildcards.member)
-outcome = outcome_from_tables(member, snakemake.input.claims, snakemake.input.quantities)
+i = snakemake.input
+outcome = outcome_from_tables(
+    int(snakemake.wildcards.member),
+    i.claims,
+    i.quantities,
+    i.get("baselines"),
+    i.get("baseline_claims"),
+)
 write_outcome(outcome, snakemake.output[0])
 record(snakemake.output[0])
