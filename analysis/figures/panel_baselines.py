@@ -1,8 +1,9 @@
 """PD against the field's compensators over the panel: each member's difference of mean peak
-force, PD − baseline, per setup, baseline and direction, with the panel's mean and its paired,
-Holm-corrected test (:func:`analysis.studies.baselines.panel_comparisons`). Below zero: PD's
-peaks are the smaller. A member one of whose two sessions the lab's stop rule ended is drawn as a
-cross; one with no window of a case is not drawn (counted in the title)."""
+force, PD − baseline, per setup, baseline and direction, with the mean over the members with
+windows of both and the Holm-corrected p of the signed-rank test that decides
+(:func:`analysis.studies.panel.baselines.panel_comparisons`). Below zero: PD's peaks are the
+smaller. A member one of whose two sessions the lab's stop rule ended is drawn as a cross; one
+with no window of a case is not drawn (counted in the title; the test ranks it)."""
 
 from __future__ import annotations
 
@@ -59,7 +60,9 @@ def draw(members: pd.DataFrame, comparisons: pd.DataFrame, png: str, pdf: str | 
             note = f"; {missing} without a window" if missing else ""
             ax.set_title(f"Setup {setup}: PD − {baseline}{note}", fontsize=8, pad=12)
         row[0].set_ylabel("PD − baseline, mean peak (N)")
-    fig.suptitle("PD against the field's compensators over the panel (paired t, Holm per setup)")
+    fig.suptitle(
+        "PD against the field's compensators over the panel (signed-rank, stops ranked; Holm)"
+    )
     style.save(fig, png, pdf)
 
 

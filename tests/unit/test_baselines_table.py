@@ -221,17 +221,19 @@ def _member(member: int, diffs: dict[str, float], stopped: str = "", verdict: st
     }
 
 
-def test_over_the_panel_the_paired_test_is_over_members_and_holm_per_setup():
-    """Eight members, PD below CV by 1…8 N on +x (a paired t of mean 4.5, sd 2.449: t = 5.196,
-    7 dof, two-sided p = 0.00126, scipy.stats.ttest_rel) and by ±1 N on -x (no difference)."""
+def test_over_the_panel_the_signed_rank_test_is_over_members_and_holm_per_setup():
+    """Eight members, PD below CV by 1…8 N on +x: every difference negative, the signed-rank sum
+    −36 and the exact two-sided p 2/2⁸ = 0.0078 (scipy.stats.wilcoxon); the paired t beside it
+    (mean 4.5, sd 2.449: t = 5.196, 7 dof, p = 0.00126). On -x ±1 N alternating: no difference."""
     members = [_member(k, {"+x": float(k), "-x": 1.0 if k % 2 else -1.0}) for k in range(1, 9)]
     out = panel_comparisons(members).set_index("direction")
     assert out.at["+x", "n_paired"] == 8
     assert out.at["+x", "difference_n"] == pytest.approx(-4.5)
     assert out.at["+x", "p_paired_t"] == pytest.approx(0.00126, rel=0.01)
-    assert out.at["-x", "p_paired_t"] == pytest.approx(1.0)
-    raw = out["p_paired_t"].to_numpy()
-    assert out["p_holm"].to_numpy() == pytest.approx(holm(raw))
+    assert out.at["+x", "rank_sum"] == -36
+    assert out.at["+x", "p_signed_rank"] == pytest.approx(2 / 2**8)
+    assert out.at["-x", "rank_sum"] == 0
+    assert out["p_holm"].to_numpy() == pytest.approx(holm(out["p_signed_rank"].to_numpy()))
     assert out.at["+x", "outcome"] == "PD smaller" and out.at["-x", "outcome"] == "no difference"
     table = panel_claims(members, panel_comparisons(members)).iloc[0]
     assert table["id"] == "B-A-CV" and table["n_holds"] == 8 and table["n_members"] == 8
@@ -239,13 +241,22 @@ def test_over_the_panel_the_paired_test_is_over_members_and_holm_per_setup():
     assert table["deciding"].startswith("-x")
 
 
-def test_over_the_panel_a_member_without_a_window_is_counted_not_paired():
+def test_over_the_panel_a_stopped_baseline_ranks_as_the_largest_difference():
+    """Five members PD below CV by 1…5 N, three whose CV session was stopped before a window: a
+    paired t has five members, the signed-rank test all eight, the stopped ones ranked below
+    every finite difference (sum −36, as eight negative differences of any size)."""
     members = [_member(k, {"+x": float(k)}) for k in range(1, 6)]
-    members.append(_member(6, {"+x": 0.0}, stopped="CV"))
-    members[-1]["baselines"][0]["mean_baseline"] = None  # stopped before its first window
+    for k in range(6, 9):
+        members.append(_member(k, {"+x": 0.0}, stopped="CV"))
+        members[-1]["baselines"][0]["mean_baseline"] = None
     out = panel_comparisons(members).iloc[0]
-    assert (out["n_members"], out["n_paired"], out["n_stopped"]) == (6, 5, 1)
+    assert (out["n_members"], out["n_paired"], out["n_stopped"]) == (8, 5, 3)
+    assert out["rank_sum"] == -36 and out["p_signed_rank"] == pytest.approx(2 / 2**8)
     assert panel_claims(members, panel_comparisons(members)).iloc[0]["panel_verdict"] == "holds"
+    # PD's session stopped instead: they rank above, against PD
+    for m in members[5:]:
+        m["baselines"][0]["stopped"] = "PD"
+    assert panel_comparisons(members).iloc[0]["rank_sum"] == -15 + (6 + 7 + 8)
 
 
 def test_an_outcome_made_before_the_baselines_joined_is_not_counted():

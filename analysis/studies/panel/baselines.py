@@ -3,8 +3,9 @@ configuration; docs/baselines.md).
 
 The unit of replication is the **member** (one experimenter on one device of each kind, one
 session a case): each member's mean peak per case and direction (its outcome's ``baselines``),
-paired over the members (Student's paired t; the signed-rank test beside it), Holm-corrected over
-the setup's family (every baseline × direction). The claims "PD's force peaks are smaller than
+paired over the members by Wilcoxon's signed-rank test with a stopped session ranked as the
+claims read it (Student's paired t beside it), Holm-corrected over the setup's family (every
+baseline × direction). The claims "PD's force peaks are smaller than
 <baseline>'s" get a row in the panel's claims table's form: the share of members whose own
 verdict holds, and the panel verdict by the claims' rule on the paired, corrected p-values.
 """
@@ -16,6 +17,7 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 import pandas as pd
+from scipy import stats
 
 from analysis.studies.baselines import ALPHA, holm
 from analysis.verdict_rules import Comparison, lower
@@ -42,18 +44,47 @@ def _panel_rows(outcomes: Sequence[Mapping]) -> pd.DataFrame:
     return frame
 
 
+def stop_ranked_differences(g: pd.DataFrame) -> np.ndarray:
+    """PD − baseline (N) of each member of ``g`` (rows of :func:`_panel_rows`, none lost), a stop
+    read as docs/claims.md reads it: the baseline's session alone stopped ranks below every
+    finite difference, PD's alone above, both stopped is 0 (not told apart). Only the ranks
+    matter: the stopped ones get ±(2 max|d| + 1)."""
+    d = (g["mean_pd"] - g["mean_baseline"]).to_numpy(float, copy=True)
+    stops = [set(str(s).split()) for s in g["stopped"]]
+    plain = np.array([not s for s in stops]) & np.isfinite(d)
+    big = 2 * (np.abs(d[plain]).max() if plain.any() else 1.0) + 1
+    for k, s in enumerate(stops):
+        if s:
+            pd_stopped, other = "PD" in s, bool(s - {"PD"})
+            d[k] = 0.0 if pd_stopped and other else (big if pd_stopped else -big)
+    return d[np.isfinite(d)]
+
+
+def signed_rank(d: np.ndarray) -> tuple[float, float]:
+    """The signed-rank sum of ``d``'s non-zero values and the two-sided p of Wilcoxon's test
+    (:func:`scipy.stats.wilcoxon`; 1 with nothing to test)."""
+    nonzero = d[d != 0]
+    if not len(nonzero):
+        return 0.0, 1.0
+    ranks = stats.rankdata(np.abs(nonzero))
+    return float(np.sum(np.sign(nonzero) * ranks)), float(stats.wilcoxon(nonzero).pvalue)
+
+
 def panel_comparisons(outcomes: Sequence[Mapping]) -> pd.DataFrame:
     """PD against each baseline over the panel's members (the outcomes' ``baselines``), per
     setup, direction and baseline.
 
-    A member is compared where neither session was lost; the paired test (Student's paired t,
-    the signed-rank test beside it: :func:`analysis.studies.panel.verdicts.paired_p`) takes the
-    members with a window of both cases (a stopped session's recorded windows, as the panel's
-    claims do). Columns: setup, direction, baseline, n_members, n_lost, n_stopped (members one of
-    whose two sessions the stop rule ended), n_paired, mean_pd, mean_baseline (over the paired
-    members, N), difference_n (PD − baseline), p_paired_t, p_wilcoxon, p_holm and p_holm_wilcoxon
-    (Holm over the setup's comparisons), n_pd_smaller, n_baseline_smaller (the members' own
-    outcomes) and outcome (:data:`OUTCOMES`' first three, of p_holm).
+    A member is compared where neither session was lost. The deciding test is Wilcoxon's
+    signed-rank test of PD − baseline over the compared members with a stop ranked as the claims
+    read it (:func:`stop_ranked_differences`): a paired t cannot take a session stopped before its
+    first window, and leaving those members out would drop the baselines' worst sessions. Its p
+    is Holm-corrected over the setup's comparisons. Beside it, as the panel's claims report it,
+    Student's paired t over the members with a window of both cases. Columns: setup, direction,
+    baseline, n_members, n_lost, n_stopped (members one of whose two sessions the stop rule
+    ended), n_paired, mean_pd, mean_baseline, difference_n (PD − baseline; over the n_paired
+    members, N), p_paired_t, rank_sum (negative: PD's the smaller), p_signed_rank, p_holm,
+    n_pd_smaller, n_baseline_smaller (the members' own outcomes) and outcome (of p_holm and the
+    rank sum's sign).
     """
     from analysis.studies.panel.verdicts import paired_p
 
@@ -65,7 +96,7 @@ def panel_comparisons(outcomes: Sequence[Mapping]) -> pd.DataFrame:
         kept = g[g["lost"] == ""]
         both = kept[np.isfinite(kept["mean_pd"]) & np.isfinite(kept["mean_baseline"])]
         lo, hi = both["mean_pd"].to_numpy(float), both["mean_baseline"].to_numpy(float)
-        p = paired_p(lo, hi)
+        rank_sum, p_rank = signed_rank(stop_ranked_differences(kept))
         rows.append(
             {
                 "setup": setup,
@@ -78,8 +109,9 @@ def panel_comparisons(outcomes: Sequence[Mapping]) -> pd.DataFrame:
                 "mean_pd": lo.mean() if len(lo) else math.nan,
                 "mean_baseline": hi.mean() if len(hi) else math.nan,
                 "difference_n": (lo - hi).mean() if len(lo) else math.nan,
-                "p_paired_t": p["paired_t"],
-                "p_wilcoxon": p["wilcoxon"],
+                "p_paired_t": paired_p(lo, hi)["paired_t"],
+                "rank_sum": rank_sum,
+                "p_signed_rank": p_rank,
                 "n_pd_smaller": int((kept["outcome"] == "PD smaller").sum()),
                 "n_baseline_smaller": int((kept["outcome"] == "baseline smaller").sum()),
             }
@@ -87,15 +119,13 @@ def panel_comparisons(outcomes: Sequence[Mapping]) -> pd.DataFrame:
     out = pd.DataFrame(rows)
     if out.empty:
         return out
-    for test, column in (("p_paired_t", "p_holm"), ("p_wilcoxon", "p_holm_wilcoxon")):
-        out[column] = math.nan
-        for _, g in out.groupby("setup", sort=False):
-            ok = g.index[np.isfinite(g[test])]
-            out.loc[ok, column] = holm(out.loc[ok, test].to_numpy())
+    out.insert(out.columns.get_loc("p_signed_rank") + 1, "p_holm", math.nan)
+    for _, g in out.groupby("setup", sort=False):
+        out.loc[g.index, "p_holm"] = holm(g["p_signed_rank"].to_numpy())
     out["outcome"] = [
         "no difference"
         if not r["p_holm"] < ALPHA
-        else ("PD smaller" if r["difference_n"] < 0 else "baseline smaller")
+        else ("PD smaller" if r["rank_sum"] < 0 else "baseline smaller")
         for r in out.to_dict("records")
     ]
     return out
@@ -105,9 +135,9 @@ def panel_claims(outcomes: Sequence[Mapping], comparisons: pd.DataFrame) -> pd.D
     """One row a claim "PD's force peaks are smaller than <baseline>'s" over the panel, in the
     panel's claims table's form (:func:`analysis.studies.panel.verdicts.panel_claims`): the share
     of members whose own verdict holds (lost ones left out) with its Wilson interval, and the
-    panel verdict by the claims' rule (:func:`analysis.verdict_rules.lower`) on Holm's p of the
-    paired tests of ``comparisons`` (:func:`panel_comparisons`); ``deciding``: the direction
-    whose p decides (one significantly against, else the weakest)."""
+    panel verdict by the claims' rule (:func:`analysis.verdict_rules.lower`) on each direction's
+    signed-rank sum (below 0: PD's the smaller) and Holm's p (:func:`panel_comparisons`);
+    ``deciding``: the direction whose p decides (one significantly against, else the weakest)."""
     from analysis.studies.panel.verdicts import wilson_interval
 
     verdicts = pd.DataFrame(
@@ -121,17 +151,10 @@ def panel_claims(outcomes: Sequence[Mapping], comparisons: pd.DataFrame) -> pd.D
         kept = v[v["verdict"] != "lost"]
         n, k = len(kept), int((kept["verdict"] == "holds").sum())
         low, high = wilson_interval(k, n)
+        records = {r["direction"]: r for r in g.to_dict("records") if r["n_members"]}
         comps = [
-            Comparison(
-                r["direction"],
-                "PD",
-                baseline,
-                r["mean_pd"],
-                r["mean_baseline"],
-                {"holm": r["p_holm"], "holm_wilcoxon": r["p_holm_wilcoxon"]},
-            )
-            for r in g.to_dict("records")
-            if r["n_paired"]
+            Comparison(d, "PD − baseline", "0", r["rank_sum"], 0.0, {"holm": r["p_holm"]})
+            for d, r in records.items()
         ]
         deciding = _deciding(comps)
         rows.append(
@@ -146,18 +169,21 @@ def panel_claims(outcomes: Sequence[Mapping], comparisons: pd.DataFrame) -> pd.D
                 "ci_low": low,
                 "ci_high": high,
                 "panel_verdict": lower(comps, ALPHA, ALPHA, "holm"),
-                "panel_wilcoxon": lower(comps, ALPHA, ALPHA, "holm_wilcoxon"),
-                "deciding": (
-                    f"{deciding.where}: PD {deciding.mean_low:.3g} < {baseline} "
-                    f"{deciding.mean_high:.3g}"
-                    if deciding
-                    else ""
-                ),
+                "deciding": _describe(records[deciding.where], baseline) if deciding else "",
                 "p_holm": deciding.p["holm"] if deciding else math.nan,
-                "p_holm_wilcoxon": deciding.p["holm_wilcoxon"] if deciding else math.nan,
             }
         )
     return pd.DataFrame(rows)
+
+
+def _describe(r: Mapping, baseline: str) -> str:
+    """A direction's comparison in words: the paired means and the rank sum."""
+    means = (
+        f"PD {r['mean_pd']:.3g} vs {baseline} {r['mean_baseline']:.3g} N over {r['n_paired']}"
+        if r["n_paired"]
+        else "no member with a window of both"
+    )
+    return f"{r['direction']}: {means}; signed-rank sum {r['rank_sum']:+.0f} of {r['n_members']}"
 
 
 def _deciding(comps: Sequence[Comparison]) -> Comparison | None:
@@ -197,20 +223,26 @@ def _p(p: float | str) -> str:
 
 
 def panel_markdown(comparisons: pd.DataFrame) -> str:
-    """docs/baselines.md's panel table: per setup, direction and baseline, the members' mean
-    peaks, the paired difference, Holm's p and the members' own outcomes."""
+    """docs/baselines.md's panel table: per setup, direction and baseline, the members compared
+    (with windows of both; stopped), their mean peaks and paired difference, the signed-rank
+    sum, Holm's p, the members' own outcomes and the panel's."""
     head = (
         "| setup | dir. | baseline | members (paired; stopped) | PD (N) | baseline (N) | "
-        "PD − baseline (N) | p (paired t, Holm) | members: PD smaller / baseline smaller | "
-        "outcome |"
+        "PD − baseline (N) | paired t p | signed-rank sum | p (Holm) | "
+        "members: PD smaller / baseline smaller | outcome |"
     )
-    lines = [head, "|---|---|---|---|---|---|---|---|---|---|"]
+    lines = [head, "|---" * 12 + "|"]
+
+    def n(x: float, fmt: str) -> str:
+        return "–" if x != x else format(x, fmt)
+
     for r in comparisons.to_dict("records"):
         lines.append(
             f"| {r['setup']} | {r['direction']} | {r['baseline']} | {r['n_members']} "
-            f"({r['n_paired']}; {r['n_stopped']}) | {r['mean_pd']:.3g} | {r['mean_baseline']:.3g} "
-            f"| {r['difference_n']:+.3g} | {_p(r['p_holm'])} | {r['n_pd_smaller']} / "
-            f"{r['n_baseline_smaller']} | {r['outcome']} |"
+            f"({r['n_paired']}; {r['n_stopped']}) | {n(r['mean_pd'], '.3g')} | "
+            f"{n(r['mean_baseline'], '.3g')} | {n(r['difference_n'], '+.3g')} | "
+            f"{_p(r['p_paired_t'])} | {r['rank_sum']:+.0f} | {_p(r['p_holm'])} | "
+            f"{r['n_pd_smaller']} / {r['n_baseline_smaller']} | {r['outcome']} |"
         )
     return "\n".join(lines) + "\n"
 
