@@ -27,9 +27,10 @@ def draw(members: pd.DataFrame, comparisons: pd.DataFrame, png: str, pdf: str | 
     fig, axes = plt.subplots(
         len(setups),
         len(baselines),
-        figsize=(2.9 * len(baselines), 2.9 * len(setups)),
+        figsize=(2.9 * len(baselines), 3.4 * len(setups)),
         squeeze=False,
         sharey=True,
+        layout="constrained",
     )
     for row, setup in zip(axes, setups, strict=True):
         for ax, baseline in zip(row, baselines, strict=True):
