@@ -301,3 +301,28 @@ def test_a_members_outcome_carries_the_comparisons_and_a_missing_mean_as_null(tm
     assert outcome["baseline_verdicts"] == [{"id": "B-A-CV", "verdict": "holds"}]
     panel = panel_comparisons([outcome]).set_index("direction")
     assert panel.at["-x", "n_paired"] == 0 and panel.at["+x", "n_stopped"] == 1
+
+
+@settings(max_examples=50, deadline=None)
+@given(
+    st.lists(st.floats(-50.0, 50.0).filter(lambda x: abs(x) > 1e-3), min_size=2, max_size=12),
+    st.lists(st.sampled_from(["", "CV", "PD", "PD CV"]), min_size=12, max_size=12),
+    st.floats(0.1, 10.0),
+)
+def test_the_signed_rank_reads_only_ranks_and_stops(diffs, stops, scale):
+    """Scaling every finite difference by a positive factor changes neither the rank sum nor p:
+    a stop enters by its rank alone, whatever the size of the finite differences."""
+    from analysis.studies.panel.baselines import signed_rank, stop_ranked_differences
+
+    def frame(factor):
+        return pd.DataFrame(
+            {
+                "mean_pd": [20.0 + factor * d for d in diffs],
+                "mean_baseline": [20.0] * len(diffs),
+                "stopped": stops[: len(diffs)],
+            }
+        )
+
+    a = signed_rank(stop_ranked_differences(frame(1.0)))
+    b = signed_rank(stop_ranked_differences(frame(scale)))
+    assert a[0] == pytest.approx(b[0]) and a[1] == pytest.approx(b[1])
