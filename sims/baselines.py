@@ -241,7 +241,9 @@ class DisturbanceObserver(_Logged):
     nominal_inertia
         J_n > 0 per joint (kg or kg m², on the encoder's side: the motor side).
     cutoff_rad_per_s
-        g > 0 per joint (rad/s), the Q filter's cut-off.
+        g ≥ 0 per joint (rad/s), the Q filter's cut-off; 0 is no observer on that joint (u = 0):
+        what the tuning rule gives a joint whose identified Coulomb level is 0
+        (:func:`sims.cases.dob_cutoff_rad_per_s`).
     time_step_s
         T > 0 (s), the control period.
     """
@@ -254,7 +256,7 @@ class DisturbanceObserver(_Logged):
     ) -> None:
         n = len(nominal_inertia)
         self._j = _check("J_n", nominal_inertia, n, "> 0", lambda x: x > 0)
-        self._g = _check("g", cutoff_rad_per_s, n, "> 0 (rad/s)", lambda x: x > 0)
+        self._g = _check("g", cutoff_rad_per_s, n, ">= 0 (rad/s)", lambda x: x >= 0)
         self._decay = [math.exp(-g * time_step_s) for g in self._g]
         self._velocity = VelocityEstimator(time_step_s, (0.0,) * n)
         self.time_step_s = time_step_s

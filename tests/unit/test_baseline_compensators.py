@@ -126,6 +126,20 @@ def test_the_disturbance_observer_without_a_reference_is_a_damper(counts):
         assert u == pytest.approx(-math.exp(-g * T) * g * j * omega, rel=1e-9, abs=1e-12)
 
 
+def test_a_zero_cut_off_is_no_observer_and_the_rule_gives_it_for_no_coulomb_level():
+    """g = 0: the Q filter passes nothing, u stays 0 whatever the encoder does; the tuning rule
+    (sims.cases.dob_cutoff_rad_per_s) gives it for a joint identified with F_p = F_n = 0 (panel
+    member 6's joint 0 on Setup B, whose identification put all its friction in Φ)."""
+    from sims.cases import BaselineRules, Device, dob_cutoff_rad_per_s
+
+    dob = DisturbanceObserver([0.1, 0.1], [0.0, 50.0], T)
+    outs = [dob.step([k * 1e-5, k * 1e-5], 0.0) for k in range(20)]
+    assert all(u[0] == 0.0 for u in outs) and any(u[1] != 0.0 for u in outs)
+    rules = BaselineRules(0.01, 0.0, 0.5, 0.1)
+    device = Device((1e-5, 1e-5), (0.1, 0.1))
+    assert dob_cutoff_rad_per_s(device, rules, (0.0, 10.0), T)[0] == 0.0
+
+
 @pytest.mark.parametrize(
     ("make", "named"),
     [
