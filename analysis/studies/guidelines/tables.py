@@ -91,16 +91,18 @@ def _curve(summary: pd.DataFrame, sweep: str, setup: str, metric: str) -> pd.Dat
 
 
 def _lost(summary: pd.DataFrame, sweep: str, setup: str) -> str:
-    """Which values of a curve lost which members' sessions."""
+    """Which values of a curve left which members out, and why: their session lost the device
+    (``lost``) or the lab's rule stopped it (``stopped``)."""
     from sims.studies.guidelines import SWEEPS
 
     axis = SWEEPS[sweep].axes[0]
     rows = summary[(summary["sweep"] == sweep) & (summary["setup"] == setup)]
-    lost = rows[rows["status"] != "ok"]
-    if lost.empty:
+    out = rows[rows["status"] != "ok"].copy()
+    if out.empty:
         return "none"
-    parts = lost.groupby(axis)["member"].apply(lambda m: " ".join(str(x) for x in sorted(m)))
-    return "; ".join(f"at {v:g}: member(s) {m}" for v, m in parts.items())
+    out["why"] = ["stopped" if str(s).startswith("stopped") else "lost" for s in out["status"]]
+    parts = out.groupby([axis, "why"])["member"].apply(lambda m: " ".join(map(str, sorted(m))))
+    return "; ".join(f"at {v:g}: member(s) {m} {why}" for (v, why), m in parts.items())
 
 
 def _nearest(values: Sequence[float], target: float) -> float:
@@ -302,7 +304,7 @@ def guidelines_markdown(table: pd.DataFrame) -> str:
     """The guidelines table (:func:`guidelines_table`, read back from its CSV) in Markdown."""
     lines = [
         "| setup | parameter | the paper's rule | quantity | from → to | members' mean | paired p "
-        "| verdict | lost |",
+        "| verdict | left out |",
         "|---|---|---|---|---|---|---|---|---|",
     ]
     for r in table.to_dict("records"):
