@@ -72,8 +72,9 @@ def _job_counts(*args):
 @pytest.mark.workflow
 def test_dry_run_of_the_panel_is_consistent():
     """The default target runs the panel in one DAG: every drawn member's sessions are
-    simulate jobs (M − 1 members × 16 sessions), with their own identification, tables and claims;
-    member 0 is the paper-style run. The paper target runs none of it."""
+    simulate jobs (M − 1 members × 2 setups × the 5 + 3 paper's cases and the baselines), with
+    their own identification, tables, claims and PD against the baselines; member 0 is the
+    paper-style run. The paper target runs none of it."""
     from sims.config import load
 
     config = load()
@@ -82,8 +83,10 @@ def test_dry_run_of_the_panel_is_consistent():
     sessions = 2 * len(cases) * len(config["seeds"])
     counts = _job_counts("--forceall")
     assert counts["simulate"] == str(sessions)
-    assert counts["simulate_study"] == str((n - 1) * 2 * 8)
+    assert counts["simulate_study"] == str((n - 1) * 2 * len(cases))
     assert counts["panel_outcome"] == counts["paper_claims"] == str(n)
+    assert counts["baselines_table_study"] == str(n - 1)
+    assert counts["panel_baselines_table"] == counts["panel_baselines_figure"] == "1"
     assert counts["identify"] == counts["ramp"] == str(2 * n)
     assert counts["panel_table"] == counts["claims"] == "1"
     paper = _job_counts("paper", "--forceall")
