@@ -3,6 +3,7 @@
 workflow``); the paper's dry run is checked in the default run, the studies' under the same
 marker (tests/workflow/test_dry_runs.py)."""
 
+import json
 import os
 import subprocess
 import time
@@ -142,10 +143,19 @@ def test_the_panel_ran_with_its_logs_removed(smoke):
     assert claims[paper.columns].equals(paper)  # the paper-style columns are member 0's
     power = pd.read_csv(smoke / "tables" / "panel_power.csv", dtype={"members_needed": str})
     assert list(power["id"]) == list(claims["id"]) and set(power["pilot_members"]) <= {1, 2}
-    for name in ("panel_verdicts", "panel_correlation", "panel_share"):
+    for name in ("panel_verdicts", "panel_correlation", "panel_share", "panel_baselines"):
         assert (smoke / "figures" / f"{name}.png").stat().st_size > 10_000
     member = smoke / "panel" / "m01"
     assert (member / "outcome.json").exists() and (member / "config.yaml").exists()
+    # PD against the baselines: both members in every comparison, one claim a setup and baseline
+    outcome = json.loads((member / "outcome.json").read_text())
+    assert {r["baseline"] for r in outcome["baselines"]} == {"CV", "LuGre", "DOB"}
+    compared = pd.read_csv(smoke / "tables" / "panel_baselines.csv")
+    assert len(compared) == 3 * (2 + 4) and set(compared["n_members"]) == {2}
+    baseline_claims = pd.read_csv(smoke / "tables" / "panel_baselines_claims.csv")
+    assert sorted(baseline_claims["id"]) == sorted(
+        f"B-{s}-{b}" for s in "AB" for b in ("CV", "LuGre", "DOB")
+    )
     assert not list((member / "runs").rglob("*.mcap"))  # temporary: removed once read
     assert (smoke / "runs").exists()  # member 0's (the paper-style run's) are kept
 
