@@ -69,15 +69,18 @@ def holm(p: Sequence[float]) -> np.ndarray:
     return out
 
 
-def summary_with_stops(peaks: pd.DataFrame, stopped: pd.DataFrame) -> pd.DataFrame:
+def summary_with_stops(
+    peaks: pd.DataFrame, stopped: pd.DataFrame, cases: Sequence[str] | None = None
+) -> pd.DataFrame:
     """:func:`analysis.stats.summarize` with ``stopped_s``: when the lab's stop rule ended the
-    case's session (the earliest over seeds; NaN where none was stopped). Every case has a row
-    in every direction of its setup: n = 0 where its session was stopped before a window there."""
+    case's session (the earliest over seeds; NaN where none was stopped). Every case (of
+    ``cases``, default: those with a window) has a row in every direction of its setup: n = 0
+    where its session was stopped before a window there."""
     out = summarize(peaks)
     full = [
         (setup, case, direction)
         for setup, group in peaks.groupby("setup", sort=False)
-        for case in dict.fromkeys(group["case"])
+        for case in (cases or dict.fromkeys(group["case"]))
         for direction in dict.fromkeys(group["direction"])
     ]
     out = out.set_index(["setup", "case", "direction"]).reindex(full).reset_index()
@@ -225,9 +228,13 @@ def make_tables(
     from analysis.claims import stopped_sessions
     from sims.files import write_csv
 
-    peaks = pd.concat([pd.read_csv(p) for p in peak_csvs], ignore_index=True)
+    # a session stopped before its first window has a table of no rows: left out of the concat,
+    # whose columns it would make of objects
+    tables = [t for t in (pd.read_csv(p) for p in peak_csvs) if len(t)]
+    peaks = pd.concat(tables, ignore_index=True)
     stopped = stopped_sessions(logs)
-    write_csv(summary_with_stops(peaks, stopped), summary_out, index=False, float_format="%.6g")
+    summary = summary_with_stops(peaks, stopped, ["PD", *baselines])
+    write_csv(summary, summary_out, index=False, float_format="%.6g")
     comparisons = compare_with(peaks, baselines, stopped, lost=lost_cases(logs))
     write_csv(comparisons, comparisons_out, index=False, float_format="%.6g")
     write_csv(claims(comparisons), claims_out, index=False)

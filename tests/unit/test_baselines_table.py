@@ -326,3 +326,28 @@ def test_the_signed_rank_reads_only_ranks_and_stops(diffs, stops, scale):
     a = signed_rank(stop_ranked_differences(frame(1.0)))
     b = signed_rank(stop_ranked_differences(frame(scale)))
     assert a[0] == pytest.approx(b[0]) and a[1] == pytest.approx(b[1])
+
+
+def test_a_baseline_stopped_before_any_window_is_compared_and_summarised(tmp_path, monkeypatch):
+    """Its session's peak table has no rows (analysis.peaks of a log stopped in the lead-in):
+    the tables still read as numbers, the baseline has a summary row of n = 0 in every
+    direction, and the comparison reads the stop (member 16's Setup B DOB)."""
+    from analysis.studies.baselines import make_tables
+
+    peaks = _peaks({("PD", "+x"): 10.0, ("PD", "-x"): 12.0})
+    peaks.to_csv(tmp_path / "pd.csv", index=False)
+    peaks.iloc[:0].to_csv(tmp_path / "dob.csv", index=False)
+    stopped = pd.DataFrame(
+        [{"setup": "A", "experiment": "sec5", "case": "DOB", "seed": 0, "time_s": 0.4}],
+        columns=STOPPED_COLUMNS,
+    )
+    # the stops and losses the logs would say (no logs here)
+    monkeypatch.setattr("analysis.claims.stopped_sessions", lambda logs: stopped)
+    monkeypatch.setattr("analysis.studies.baselines.lost_cases", lambda logs: set())
+    out = [tmp_path / n for n in ("s.csv", "t.csv", "c.csv")]
+    make_tables([tmp_path / "pd.csv", tmp_path / "dob.csv"], [], ["DOB"], *out)
+    summary = pd.read_csv(out[0])
+    dob = summary[summary["case"] == "DOB"]
+    assert list(dob["n"]) == [0, 0] and set(dob["stopped_s"]) == {0.4}
+    assert set(pd.read_csv(out[1])["outcome"]) == {"PD smaller"}
+    assert pd.read_csv(out[2])["verdict"].tolist() == ["holds"]
