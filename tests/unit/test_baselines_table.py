@@ -307,18 +307,19 @@ def test_a_members_outcome_carries_the_comparisons_and_a_missing_mean_as_null(tm
 @given(
     st.lists(st.floats(-50.0, 50.0).filter(lambda x: abs(x) > 1e-3), min_size=2, max_size=12),
     st.lists(st.sampled_from(["", "CV", "PD", "PD CV"]), min_size=12, max_size=12),
-    st.floats(0.1, 10.0),
+    st.sampled_from([0.125, 0.5, 2.0, 8.0]),
 )
 def test_the_signed_rank_reads_only_ranks_and_stops(diffs, stops, scale):
     """Scaling every finite difference by a positive factor changes neither the rank sum nor p:
-    a stop enters by its rank alone, whatever the size of the finite differences."""
+    a stop enters by its rank alone, whatever the size of the finite differences. (Powers of
+    two, so that the scaling is exact and keeps every tie a tie.)"""
     from analysis.studies.panel.baselines import signed_rank, stop_ranked_differences
 
     def frame(factor):
         return pd.DataFrame(
             {
-                "mean_pd": [20.0 + factor * d for d in diffs],
-                "mean_baseline": [20.0] * len(diffs),
+                "mean_pd": [factor * d for d in diffs],
+                "mean_baseline": [0.0] * len(diffs),
                 "stopped": stops[: len(diffs)],
             }
         )
