@@ -22,6 +22,10 @@
 #   results/tables/panel_{members,verdicts,claims,correlation}.csv   the panel (analysis.studies.panel.verdicts)
 #   results/figures/panel_{verdicts,correlation}.{png,pdf}
 #   results/claims.{csv,md}                      the claims: paper-style and over the panel
+#   <outcome>.provenance                         beside each study outcome: the digests of the code and
+#                                                configuration it was made from (committed; current ones are
+#                                                read as committed, --config 'regenerate=[<study>]' remakes them)
+#   results/last_run.txt                         what the last run made and read as committed
 #   results/report.html                          snakemake --report results/report.html
 #
 #   results/realism/<variant>/                   a realism variant's configuration (sims.studies), as a
@@ -51,7 +55,8 @@
 # configuration's results root as the wildcard {root} (workflow/rules/common.smk), so every
 # member's sessions are simulate jobs of this one DAG (no nested Snakemake).
 #
-# Targets: all (default: the paper-style run, then the panel), paper (the paper-style run alone,
+# Targets: all (default: the paper-style run, then the panel's tables from its members' outcomes:
+# the committed ones where current, sims.studies.provenance), paper (the paper-style run alone,
 # with PD against the baselines), claims, panel, fig03, fig04, fig06 ... fig11, tables, baselines,
 # plants_figure; realism (the claims under
 # each realism knob, five more configurations: not part of all); engines (the paper-style run on
@@ -101,6 +106,11 @@ onstart:
         print(f"removed the stale temporary {stale}", file=sys.stderr)
     # SIGTERM and Ctrl-C end the run without the deadlock of Snakemake 9.27.1's own handler.
     stop_workflow_cleanly_on_signals(workflow.scheduler)
+
+
+onsuccess:
+    # what this run made and which study outcomes it read as committed (common.smk)
+    report_provenance()
 
 
 include: "workflow/rules/common.smk"

@@ -39,10 +39,21 @@ import tempfile
 import time
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the workflow's own modules
+
 from sims.config import load
 from sims.numerics import SUFFIX, platform, recorded
-from sims.studies import coverage_by_sampling, outcome_path, sample, stale_outcomes, study_ids
+from sims.studies import (
+    configurations,
+    coverage_by_sampling,
+    outcome_path,
+    sample,
+    stale_outcomes,
+    study_ids,
+)
 from sims.studies.guidelines import SWEEPS, batch_points
+from sims.studies.provenance import current
+from workflow.code_sets import records as provenance_records
 
 #: Job-seconds of one panel member's, realism variant's or engines configuration on this kind of
 #: machine (measured: panel member 3 regenerated alone, 189 s user + 9 s system; an engines
@@ -287,6 +298,21 @@ def main() -> None:
             f"{root / 'stale.txt'} (made under an earlier model, regenerated next): not rechecked"
         )
     ids = [i for i in study_ids(config) if (root / outcome_path(i)).is_file() and i not in stale]
+    # every committed outcome not listed stale must say it is current (its provenance record the
+    # code and config at hand): else the default target would make it again, and the committed
+    # tables would not be what the code makes
+    expected = provenance_records(config, configurations(config))
+    not_current = [i for i in ids if not current(root / outcome_path(i), expected[i])]
+    if not_current:
+        studies = sorted({i.split("/")[0] for i in not_current})
+        print(
+            f"FAILED: {len(not_current)} committed outcomes are not current (their provenance "
+            f"records are not the code and config at hand; studies: {', '.join(studies)}; e.g. "
+            f"{not_current[0]}): regenerate them ('uv run snakemake --cores all <target>'), list "
+            f"them in {root / 'stale.txt'} while a regeneration is under way, or, for a change "
+            "shown not to move them, record them current ('uv run python -m workflow.code_sets "
+            "record', results/README.md)"
+        )
     costs = {i: cost_s(config, i) for i in ids}
     cores = os.cpu_count() or 1
     unknown = sorted(set(args.include) - set(ids))
@@ -362,9 +388,12 @@ def main() -> None:
                 f"studies: {p} equal within the tolerances (largest relative difference "
                 f"{worst:.1e})"
             )
-    if failed:
+    if failed or not_current:
         sys.exit(1)
-    print("studies: the sampled outcomes and the tables made from all outcomes are current")
+    print(
+        "studies: every committed outcome's record is current; the sampled outcomes and the "
+        "tables made from all outcomes are what the code makes"
+    )
 
 
 if __name__ == "__main__":

@@ -44,6 +44,7 @@ from sims.errors import UserError
 from sims.studies.engines import alias, engine_config, engine_ids
 from sims.studies.engines import id_pattern as engine_id_pattern
 from sims.studies.panel import draw_members, member_config
+from sims.studies.provenance import requested
 from sims.studies.realism import VARIANTS, variant_config
 
 __all__ = [
@@ -82,8 +83,9 @@ def check_workflow_config(config: dict) -> None:
     Snakemake's ``--config`` passes as strings, and integral floats where integers are asked
     for as those integers), the panel's ranges and members
     (:func:`sims.studies.panel.check_panel`), the realism variants
-    (:func:`sims.studies.realism.check_realism`) and the guidelines
-    (:func:`sims.studies.guidelines.check_guidelines`).
+    (:func:`sims.studies.realism.check_realism`), the guidelines
+    (:func:`sims.studies.guidelines.check_guidelines`), the convergence study and the outcomes
+    asked to be made again (:func:`sims.studies.provenance.requested`).
 
     Raises
     ------
@@ -101,6 +103,7 @@ def check_workflow_config(config: dict) -> None:
     check_realism(config)
     check_guidelines(config)
     check_convergence(config)
+    requested(config.get("regenerate", []), study_ids(config))
 
 
 def panel_ids(config: Mapping) -> list[str]:

@@ -1,14 +1,17 @@
 """The workflow's dry runs (``snakemake -n``) of each target on the default config: the jobs each
-would run are the ones its study defines. The paper's is in the default run; the studies' (5 to
-16 s each, most of the default run's critical path) behind the marker ``workflow``, which CI runs
-(the smoke run end to end is tests/workflow/test_workflow.py's)."""
+would run are the ones its study defines, the committed outcomes that are current read as they
+are (``--config regenerate=[<study>]`` makes a study's again). The paper's is in the default
+run; the studies' (5 to 16 s each) behind the marker ``workflow``, which CI runs (the smoke run
+end to end is tests/workflow/test_workflow.py's)."""
 
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
+from support import copy_project
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -19,17 +22,10 @@ def test_dry_run_of_the_guidelines_is_consistent():
     from sims.config import load
     from sims.studies.guidelines import batch_ids
 
-    done = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "guidelines", "--cores", "2", "-q", "rules"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
-    assert done.returncode == 0, done.stderr[-3000:]
-    counts = dict(re.findall(r"^(\w+)\s+(\d+)$", done.stdout + done.stderr, re.MULTILINE))
+    counts = _job_counts("guidelines", "--forceall", config=["regenerate=[guidelines]"])
     n = len(batch_ids(load()))
-    assert n > 100 and int(counts.get("guidelines_batch", n)) <= n
-    assert "guidelines_table" in counts or "Nothing to be done" in done.stdout + done.stderr
+    assert n > 100 and counts["guidelines_batch"] == str(n)
+    assert counts["guidelines_table"] == "1"
 
 
 @pytest.mark.workflow
@@ -40,7 +36,7 @@ def test_dry_run_of_the_convergence_study_is_consistent():
     from sims.config import load
     from sims.studies.convergence import batch_ids
 
-    counts = _job_counts("convergence", "--forceall")
+    counts = _job_counts("convergence", "--forceall", config=["regenerate=[convergence]"])
     ids = batch_ids(load())
     sessions = [i for i in ids if "/identify/" not in i]
     assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 5 * 8)
@@ -58,12 +54,16 @@ def test_dry_run_of_the_default_config_is_consistent():
     assert done.returncode == 0, done.stderr[-2000:]
 
 
-def _job_counts(*args):
+def _job_counts(*args, config=(), cwd=ROOT, env=None):
+    """{rule: jobs} of a dry run of ``args`` (targets, flags), then ``config`` (words after
+    ``--config``, e.g. ``regenerate=[panel]``: Snakemake takes every word after it)."""
+    extra = ["--config", *config] if config else []
     done = subprocess.run(
-        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", *args, "--quiet", "rules"],
-        cwd=ROOT,
+        [sys.executable, "-m", "snakemake", "-n", "--cores", "1", *args, "-q", "rules", *extra],
+        cwd=cwd,
         capture_output=True,
         text=True,
+        env=env,
     )
     assert done.returncode == 0, done.stderr[-2000:]
     return dict(re.findall(r"^(\w+)\s+(\d+)$", done.stdout, flags=re.M))
@@ -81,7 +81,7 @@ def test_dry_run_of_the_panel_is_consistent():
     n = config["panel"]["members"]
     cases = [*config["cases"], *config["sec6_cases"], *config["baseline_cases"]]
     sessions = 2 * len(cases) * len(config["seeds"])
-    counts = _job_counts("--forceall")
+    counts = _job_counts("--forceall", config=["regenerate=[panel]"])
     assert counts["simulate"] == str(sessions)
     assert counts["simulate_study"] == str((n - 1) * 2 * len(cases))
     assert counts["panel_outcome"] == counts["paper_claims"] == str(n)
@@ -102,7 +102,7 @@ def test_dry_run_of_the_engines_target_is_consistent():
     """`snakemake -n engines`: every engine and seed but the reference's own is a configuration
     whose sessions and claims are jobs of the DAG; one outcome each, then the tables and the
     figure."""
-    counts = _job_counts("engines", "--forceall")
+    counts = _job_counts("engines", "--forceall", config=["regenerate=[engines]"])
     assert counts["simulate_study"] == str(7 * 16)  # 2 engines × 4 seeds, less the reference
     assert counts["paper_claims"] == "8" and counts["engines_outcome"] == "8"
     assert counts["engines_table"] == counts["engines_figure"] == "1"
@@ -114,8 +114,71 @@ def test_dry_run_of_the_realism_target_is_consistent():
     whose sessions and claims are jobs of the DAG, then the table and the figure."""
     from sims.studies.realism import VARIANTS
 
-    counts = _job_counts("realism", "--forceall")
+    counts = _job_counts("realism", "--forceall", config=["regenerate=[realism]"])
     variants = len(VARIANTS) - 1
     assert counts["simulate_study"] == str(variants * 16)
     assert counts["paper_claims"] == str(variants + 1)
     assert counts["realism_table"] == counts["realism_figure"] == "1"
+
+
+#: Every study's target with the default one: a dry run of all of them shows what each makes.
+EVERY_TARGET = ("all", "realism", "engines", "guidelines", "convergence")
+
+
+@pytest.mark.workflow
+def test_the_default_target_reads_the_current_committed_outcomes():
+    """With every committed outcome current (its provenance record the code and config at hand),
+    the default target and every study's make the paper-style run and the tables, and no
+    study's session: no member, variant, engines configuration or batch is made again."""
+    counts = _job_counts(*EVERY_TARGET, "--forceall")
+    assert counts["simulate"] == str(2 * 11)  # the paper-style run's sessions, one seed
+    assert "simulate_study" not in counts
+    assert counts["panel_outcome"] == "1"  # member 0: the paper-style run's own
+    assert counts["engines_outcome"] == "1"  # the engines study's alias of the reference
+    assert "guidelines_batch" not in counts and "convergence_batch" not in counts
+    assert counts["panel_table"] == counts["realism_table"] == counts["engines_table"] == "1"
+
+
+@pytest.mark.workflow
+def test_an_edit_of_the_panels_config_regenerates_the_panel_alone(tmp_path):
+    """Another seed of the panel's draw changes every member's configuration: the members and
+    the guidelines' batches on them are made again, no realism variant, engines configuration
+    or convergence batch, and no guidelines batch on member 0 (the reference)."""
+    from sims.config import load
+    from sims.studies.guidelines import batch_ids
+
+    config = load()
+    edit = tmp_path / "panel_seed.yaml"
+    edit.write_text("panel:\n  seed: 7\n")
+    counts = _job_counts(*EVERY_TARGET, "--forceall", "--configfile", str(edit))
+    n = config["panel"]["members"]
+    assert counts["simulate_study"] == str((n - 1) * 2 * 11)
+    assert counts["panel_outcome"] == str(n)
+    on_members = [b for b in batch_ids(config) if b[0] != "00"]
+    assert counts["guidelines_batch"] == str(len(on_members))
+    assert counts["engines_outcome"] == "1" and "convergence_batch" not in counts
+
+
+@pytest.mark.workflow
+def test_an_edit_of_a_studys_code_regenerates_that_study_alone(tmp_path):
+    """In a copy of the project with the committed outcomes, an edit of the engines study's
+    outcome code makes its seven configurations again and nothing of the other studies."""
+    env = copy_project(tmp_path)
+    tracked = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard", "results"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    for name in tracked:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / name, tmp_path / name)
+    before = _job_counts(*EVERY_TARGET, "--forceall", cwd=tmp_path, env=env)
+    assert "simulate_study" not in before
+    code = tmp_path / "analysis" / "studies" / "engines.py"
+    code.write_text(code.read_text() + "\n# an edit\n")
+    after = _job_counts(*EVERY_TARGET, "--forceall", cwd=tmp_path, env=env)
+    assert after["simulate_study"] == str(7 * 16)  # 2 engines × 4 seeds, less the reference
+    assert after["engines_outcome"] == "8"
+    assert after["panel_outcome"] == "1" and "guidelines_batch" not in after

@@ -7,10 +7,11 @@
 # [chosen] chosen, with the reason. README.md's parameter table is made from these lines.
 
 results_dir: results        # the committed full run (the smoke run writes to results-smoke/)
+regenerate: []               # study outcomes made again even when current: all, a study's name or an id (--config 'regenerate=[panel]')
 seeds: [0]                    # one session per case: 30 cycles give the paper's n = 30 windows a direction
 cases: [NC, C, CD, P, PD]     # Sec. 5
 sec6_cases: [alpha_N, alpha_H, algFC2]  # Sec. 6.2
-baseline_cases: [CV, LuGre, DOB]  # chosen: the field's compensators (docs/baselines.md), run in the paper-style run beside the five and compared with PD; not yet over the panel
+baseline_cases: [CV, LuGre, DOB]  # chosen: the field's compensators (docs/baselines.md), run beside the five and compared with PD, in the paper-style run and on every panel member
 control_period_s: 0.001       # T, Sec. 5 ("T = 0.001 s")
 engine: pybullet              # chosen: the engine every committed result but the engines study ran on (mujoco: docs/engines.md)
 

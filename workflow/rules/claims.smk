@@ -24,9 +24,13 @@ rule paper_claims:
         quantities=per_root("tables/claims_quantities.csv"),
     log:
         per_root("tables/claims_paper.log"),
+    wildcard_constraints:
+        # a realism variant's claims table is its committed outcome: not made while current
+        root=not_taken(ROOT_PATTERN, "realism/", "/tables/claims_paper.csv", f"{RESULTS}/realism/"),
     params:
         config=lambda w: sim_config(cfg(w)),
         window_s=lambda w: cfg(w)["experiment"]["window_s"],
+        record=lambda w: RECORDS.get(ROOTS[w.root]) if ROOTS[w.root].startswith("realism/") else None,
     script:
         "../scripts/claims.py"
 

@@ -1,12 +1,27 @@
 # Shared helpers: the results root, the configurations of the studies, the code each stage runs,
 # target lists and input functions. No rule lives here.
 
+import os
 import re
+import sys
+import time
 from pathlib import Path
 
-import analysis
-import sims
-from sims.studies import configurations, id_pattern
+from sims.studies import configurations, id_pattern, outcome_path, realism_ids, stale_outcomes
+from sims.studies import study_ids
+from sims.studies import provenance
+from workflow.code_sets import (
+    ANALYSIS_ROOT,
+    BASELINES_CODE,
+    BATCH_CODE,
+    CLAIMS_CODE,
+    CODE,
+    CONVERGENCE_CODE,
+    REPOSITORY,
+    SIMS_CODE,
+    SIMS_ROOT,
+    records,
+)
 
 #: Where every output goes (config key results_dir: results/ for the full run, results-smoke/ for
 #: the smoke run, so that a smoke run never overwrites the committed results).
@@ -63,67 +78,38 @@ def per_root(path):
     return "{root}/" + path
 
 
-def _code(package):
-    root = Path(package.__file__).resolve().parent
-    return sorted(str(p) for p in [*root.rglob("*.py"), *root.rglob("*.urdf"), *root.rglob("*.mplstyle")])
-
-
-#: The package code a stage runs, an input of its rules: editing it reruns what depends on it (the
-#: analysis stages are downstream of the simulations, so a sims edit reruns them too). Made from
-#: folders, never from lists of files: a new module joins the set of the folder it is put in.
-#: - the sessions: sims/ but its studies/ and pictures/ folders (sims/foxglove_layout.py, the Foxglove layout, counts: it
-#:   follows the log's channels; the studies derive configurations, whose values
-#:   reach the jobs through their parameters, so editing a study reruns only what it changes;
-#:   the plants' pictures are drawn by no session);
-#: - a configuration's claims: analysis/ but its studies/ (the studies' own tables), figures/
-#:   (drawing only) and docs/ (the docs' tables: no rule runs them);
-#: - a guidelines batch: both, with the sweeps' definitions and their reduction to rows (the
-#:   guidelines study's sims/studies/guidelines.py and analysis/studies/guidelines/sweep.py).
-SIMS_ROOT = Path(sims.__file__).resolve().parent
-ANALYSIS_ROOT = Path(analysis.__file__).resolve().parent
-
-
-def _outside(paths, root, *folders):
-    """``paths`` but those in the given folders of ``root``."""
-    return [p for p in paths if Path(p).relative_to(root).parts[0] not in folders]
-
-
-SIMS_CODE = _outside(_code(sims), SIMS_ROOT, "studies", "pictures")
-ANALYSIS_CODE = _code(analysis)
-CLAIMS_CODE = _outside(ANALYSIS_CODE, ANALYSIS_ROOT, "studies", "figures", "docs")
-BATCH_CODE = [
-    *SIMS_CODE,
-    *CLAIMS_CODE,
-    str(SIMS_ROOT / "studies" / "guidelines.py"),
-    str(ANALYSIS_ROOT / "studies" / "guidelines" / "sweep.py"),
-]
-#: - a convergence batch: the sessions' and the claims' code, with the study's configurations and
-#:   its batches' reduction (not its tables: editing those reruns no session).
-CONVERGENCE_CODE = [
-    *SIMS_CODE,
-    *CLAIMS_CODE,
-    str(SIMS_ROOT / "studies" / "convergence.py"),
-    str(ANALYSIS_ROOT / "studies" / "convergence" / "batch.py"),
-]
-#: - the baselines' tables: the claims' code and the baselines' comparisons (not their figure).
-BASELINES_CODE = [*CLAIMS_CODE, str(ANALYSIS_ROOT / "studies" / "baselines.py")]
-#: The code sets by name: each is one digest file (workflow/rules/code.smk, sims.files.code_digest),
-#: the one code input of the rules that run it.
-CODE = {
-    "sims": SIMS_CODE,
-    "claims": CLAIMS_CODE,
-    "analysis": ANALYSIS_CODE,
-    "batch": BATCH_CODE,
-    "convergence": CONVERGENCE_CODE,
-    "baselines": BASELINES_CODE,
-}
-#: The repository's root: the digests name the files relative to it.
-REPOSITORY = SIMS_ROOT.parent
-
-
 def code(name):
     """The digest file of the code set ``name`` (CODE): a rule's input standing for its code."""
     return reference(f"code/{name}.sha256")
+
+
+# --- The studies' committed outcomes: made again only when not current (sims.studies.provenance)
+
+#: The provenance record each study outcome is made with, by id.
+RECORDS = records(config, CONFIGS)
+#: The ids that the config key regenerate asks to make again, and those listed stale.
+REGENERATE = provenance.requested(config.get("regenerate", []), RECORDS)
+STALE = set(stale_outcomes(config, RESULTS))
+#: The study outcomes taken as committed: current (their record is the one above), not listed
+#: stale, not asked for. No rule makes them in this run: Snakemake reads them as sources.
+TAKEN = {
+    i
+    for i, expected in RECORDS.items()
+    if i not in REGENERATE
+    and i not in STALE
+    and provenance.current(f"{RESULTS}/{outcome_path(i)}", expected)
+}
+
+
+def not_taken(pattern, prefix, after, lead=""):
+    """A wildcard's ``pattern`` that no taken outcome matches, so that no rule makes one: the
+    wildcard starts at the text ``lead`` + the id past ``prefix`` (``panel/m`` for rule
+    panel_outcome's {member}) and ``after`` follows the id in the outcome's path; a negative
+    lookahead of the taken ones' texts leaves the others to the rule."""
+    texts = sorted(re.escape(lead + i.removeprefix(prefix)) for i in TAKEN if i.startswith(prefix))
+    if not texts:
+        return pattern
+    return rf"(?!(?:{'|'.join(texts)}){re.escape(after)})(?:{pattern})"
 
 
 #: The keys a simulation reads; the analysis-only keys (windows, rest criteria) are left out, so
@@ -264,3 +250,35 @@ def c_session_log(setup):
         return f"{wildcards.root}/runs/{setup}/sec5/C/seed{c['seeds'][0]}.mcap"
 
     return log
+
+
+#: When this run read its Snakefile: what is newer under the results root it made.
+RUN_STARTED_S = time.time()
+
+
+def report_provenance():
+    """The run's last lines (and RESULTS/last_run.txt): what it made, and which study outcomes
+    it read as committed, with the commit that last changed each (sims.studies.provenance)."""
+    study_roots = [f"{RESULTS}/{s}" for s in provenance.STUDY_NAMES]
+    outcome_of = {i: f"{RESULTS}/{outcome_path(i)}" for i in RECORDS}
+    commits = provenance.commits_of([outcome_of[i] for i in TAKEN], study_roots)
+    taken = {i: commits.get(outcome_of[i], "") for i in TAKEN}
+    made = [
+        i for i, p in outcome_of.items()
+        if i not in TAKEN and os.path.isfile(p) and os.path.getmtime(p) >= RUN_STARTED_S
+    ]
+    skip = {p for p in outcome_of.values()}
+    files = {}
+    for folder, _, names in os.walk(RESULTS):
+        for name in names:
+            path = os.path.join(folder, name)
+            if name.endswith((".log", ".platform", ".provenance")) or path in skip:
+                continue
+            if os.path.getmtime(path) >= RUN_STARTED_S:
+                top = os.path.relpath(path, RESULTS).split(os.sep)[0]
+                top = top if os.path.isdir(os.path.join(RESULTS, top)) else "top level"
+                files[top] = files.get(top, 0) + 1
+    lines = provenance.summary(taken, made, files, RESULTS)
+    with open(f"{RESULTS}/last_run.txt", "w", encoding="utf-8") as f:
+        f.write("\n".join(lines) + "\n")
+    print("\n".join(lines), file=sys.stderr)

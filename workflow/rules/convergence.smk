@@ -36,8 +36,9 @@ rule convergence_batch:
         reference("convergence/{setup}/{experiment}/{case}/s{substeps}.log"),
     params:
         config=convergence_config(),
+        record=lambda w: RECORDS[f"convergence/{w.setup}/{w.experiment}/{w.case}/s{w.substeps}"],
     wildcard_constraints:
-        setup="[AB]",
+        setup=not_taken("[AB]", "convergence/", ".csv"),
         experiment="sec5|sec6",
         case=CONVERGENCE_CASES,
         substeps=r"\d+",
@@ -55,8 +56,9 @@ rule convergence_identify:
         reference("convergence/{setup}/identify/s{substeps}.log"),
     params:
         config=convergence_config(),
+        record=lambda w: RECORDS[f"convergence/{w.setup}/identify/s{w.substeps}"],
     wildcard_constraints:
-        setup="[AB]",
+        setup=not_taken("[AB]", "convergence/", ".csv"),
         substeps=r"\d+",
     script:
         "../scripts/convergence_identify.py"

@@ -34,8 +34,10 @@ rule engines_outcome:
         reference("engines/{engine}/s{seed}/outcome.json"),
     log:
         reference("engines/{engine}/s{seed}/outcome.log"),
+    params:
+        record=lambda w: RECORDS.get(f"engines/{w.engine}/s{w.seed}"),  # none for the alias
     wildcard_constraints:
-        engine="pybullet|mujoco",
+        engine=not_taken("pybullet|mujoco", "engines/", "/outcome.json"),
     script:
         "../scripts/engines_outcome.py"
 

@@ -37,8 +37,9 @@ rule guidelines_batch:
         # (its panel config.yaml); the sweeps' own settings from this config either way
         config=lambda w: {k: config[k] for k in SIM_KEYS} if int(w.member) == 0 else None,
         guidelines=config["guidelines"],
+        record=lambda w: RECORDS[f"guidelines/m{w.member}/{w.setup}_{w.sweep}"],
     wildcard_constraints:
-        member=r"\d+",
+        member=not_taken(r"\d+", "guidelines/m", ".csv"),
         setup="[AB]",
     script:
         "../scripts/guidelines_batch.py"

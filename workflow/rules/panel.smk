@@ -54,8 +54,10 @@ rule panel_outcome:
         reference("panel/m{member}/outcome.json"),
     log:
         reference("panel/m{member}/outcome.log"),
+    params:
+        record=lambda w: RECORDS.get(f"panel/m{w.member}"),  # none for member 0, the reference
     wildcard_constraints:
-        member=r"\d\d+",
+        member=not_taken(r"\d\d+", "panel/m", "/outcome.json"),
     script:
         "../scripts/panel_outcome.py"
 

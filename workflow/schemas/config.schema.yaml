@@ -24,6 +24,16 @@ properties:
     type: string
     pattern: "^[A-Za-z0-9_.][A-Za-z0-9_./-]*$"
     default: results
+  regenerate:
+    description: >
+      Study outcomes to make again even when current (sims.studies.provenance): "all", a
+      study's name (panel, realism, engines, guidelines, convergence) or a configuration's id
+      (panel/m07, guidelines/m01/B_alpha). A current outcome (its provenance record names the code
+      and configuration at hand) is otherwise read as committed. Not a model parameter: no
+      outcome's inputs include it.
+    type: array
+    items: {type: string}
+    default: []
   seeds:
     description: RNG seeds; one seed is one experimenter session per case.
     type: array

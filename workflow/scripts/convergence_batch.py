@@ -5,6 +5,7 @@ import sys
 from analysis.studies.convergence.batch import batch_table
 from sims.files import start_job, write_csv
 from sims.numerics import record
+from sims.studies.provenance import write_record
 
 start_job(snakemake.log[0])
 w = snakemake.wildcards
@@ -19,3 +20,4 @@ rows = batch_table(
 )
 write_csv(rows, snakemake.output[0], index=False)
 record(snakemake.output[0])
+write_record(snakemake.output[0], snakemake.params.record)

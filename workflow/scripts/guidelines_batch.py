@@ -8,6 +8,7 @@ import yaml
 from analysis.studies.guidelines.sweep import batch_table
 from sims.files import start_job, write_csv
 from sims.numerics import record
+from sims.studies.provenance import write_record
 
 start_job(snakemake.log[0])
 w = snakemake.wildcards
@@ -28,3 +29,4 @@ rows = batch_table(
 )
 write_csv(rows, snakemake.output[0], index=False)
 record(snakemake.output[0])
+write_record(snakemake.output[0], snakemake.params.record)

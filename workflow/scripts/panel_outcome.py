@@ -3,6 +3,7 @@
 from sims.files import start_job
 from sims.numerics import record
 from sims.studies.panel import outcome_from_tables, write_outcome
+from sims.studies.provenance import write_record
 
 start_job(snakemake.log[0])
 i = snakemake.input
@@ -15,3 +16,4 @@ outcome = outcome_from_tables(
 )
 write_outcome(outcome, snakemake.output[0])
 record(snakemake.output[0])
+write_record(snakemake.output[0], snakemake.params.record)

@@ -1,0 +1,87 @@
+"""Provenance records of the studies' outcomes (sims.studies.provenance): what makes an outcome
+current, and what the config key ``regenerate`` may name."""
+
+import json
+
+import pytest
+from hypothesis import given
+from hypothesis import strategies as st
+
+from sims.config import load
+from sims.errors import UserError
+from sims.studies import configurations, study_ids
+from sims.studies.provenance import (
+    NOT_A_RUN,
+    current,
+    inputs,
+    record,
+    requested,
+    sha256_of,
+)
+
+IDS = ["panel/m01", "panel/m02", "realism/stiction", "guidelines/m01/B_K"]
+
+
+def test_the_digest_is_of_canonical_json():
+    # printf '{"a":1,"b":[1,2]}' | sha256sum
+    expected = "8baa73198470c7bb4c3ce142a8fd651affc0310d878bb9bd159e37a573fb4874"
+    assert sha256_of({"b": [1, 2], "a": 1}) == expected
+
+
+@given(st.dictionaries(st.text(max_size=5), st.integers(), max_size=6))
+def test_the_digest_does_not_depend_on_key_order(d):
+    assert sha256_of(dict(reversed(list(d.items())))) == sha256_of(d)
+
+
+def test_an_outcome_is_current_only_with_its_record(tmp_path):
+    outcome = tmp_path / "outcome.json"
+    expected = record("c0de", {"id": "panel/m01", "run": {"seeds": [0]}})
+    assert not current(outcome, expected)  # no outcome
+    outcome.write_text("{}")
+    assert not current(outcome, expected)  # no record
+    (tmp_path / "outcome.json.provenance").write_text(expected)
+    assert current(outcome, expected)
+    assert not current(outcome, record("c0dE", {"id": "panel/m01", "run": {"seeds": [0]}}))
+    assert not current(outcome, record("c0de", {"id": "panel/m01", "run": {"seeds": [1]}}))
+    assert json.loads(expected)["code_sha256"] == "c0de"
+
+
+def test_a_members_inputs_are_its_run_and_not_the_studies_settings():
+    config = load()
+    configs = configurations(config)
+    member = inputs(config, "panel/m05", configs)
+    assert member["id"] == "panel/m05"
+    assert not set(member["run"]) & set(NOT_A_RUN)
+    assert member["run"]["setup_b"] == configs["panel/m05"]["setup_b"]
+    # another member count or figure choice leaves a member's inputs as they are
+    other = {**config, "panel": {**config["panel"], "members": 50}, "figures": {}}
+    assert inputs(other, "panel/m05", configurations(other)) == member
+
+
+def test_a_guidelines_batch_reads_its_member_and_the_sweeps_settings():
+    config = load()
+    configs = configurations(config)
+    batch = inputs(config, "guidelines/m01/B_K", configs)
+    assert batch["run"] == inputs(config, "panel/m01", configs)["run"]
+    assert "members" not in batch["guidelines"]
+    assert inputs(config, "guidelines/m00/A_K", configs)["run"]["seeds"] == config["seeds"]
+
+
+def test_every_committed_id_has_inputs():
+    config = load()
+    configs = configurations(config)
+    for i in study_ids(config):
+        assert inputs(config, i, configs)["id"] == i
+    with pytest.raises(KeyError):
+        inputs(config, "nothing/m01", configs)
+
+
+def test_regenerate_names_all_a_study_or_an_id():
+    assert requested([], IDS) == set()
+    assert requested(["all"], IDS) == set(IDS)
+    assert requested(["panel"], IDS) == {"panel/m01", "panel/m02"}
+    assert requested(["realism/stiction", "panel/m02"], IDS) == {"realism/stiction", "panel/m02"}
+    with pytest.raises(UserError, match=r"regenerate: 'panel/m9' is neither"):
+        requested(["panel/m9"], IDS)
+    with pytest.raises(UserError, match=r"regenerate: 3 is not a list"):
+        requested(3, IDS)

@@ -1,0 +1,179 @@
+"""The code each stage of the workflow runs, and each study's outcomes are made from.
+
+The stages' code sets are inputs of their rules (one digest file a set,
+``workflow/rules/code.smk``): editing a set reruns what depends on it. The studies' code sets
+are recorded in each committed outcome's provenance record (:mod:`sims.studies.provenance`):
+an outcome whose study's code changed is made again. Imported by the workflow
+(``workflow/rules/common.smk``) and by CI's recheck of the studies (``.ci/recheck_studies.py``),
+so that both compute the same records.
+
+Made from folders, never from lists of files: a new module joins the set of the folder it is
+put in. The scripts are named, a rule each (a new rule of a configuration's run joins
+:data:`RUN_SCRIPTS`).
+"""
+
+from __future__ import annotations
+
+import hashlib
+from collections.abc import Mapping
+from pathlib import Path
+
+import analysis
+import sims
+from sims.files import code_digest
+from sims.studies import provenance, study_ids
+
+SIMS_ROOT = Path(sims.__file__).resolve().parent
+ANALYSIS_ROOT = Path(analysis.__file__).resolve().parent
+#: The repository's root: the digests name the files relative to it.
+REPOSITORY = SIMS_ROOT.parent
+SCRIPTS = REPOSITORY / "workflow" / "scripts"
+
+
+def _code(package) -> list[str]:
+    root = Path(package.__file__).resolve().parent
+    return sorted(
+        str(p) for p in [*root.rglob("*.py"), *root.rglob("*.urdf"), *root.rglob("*.mplstyle")]
+    )
+
+
+def _outside(paths: list[str], root: Path, *folders: str) -> list[str]:
+    """``paths`` but those in the given folders of ``root``."""
+    return [p for p in paths if Path(p).relative_to(root).parts[0] not in folders]
+
+
+def _scripts(*names: str) -> list[str]:
+    return [str(SCRIPTS / f"{name}.py") for name in names]
+
+
+#: The package code a stage runs (the analysis stages are downstream of the simulations, so a
+#: sims edit reruns them too):
+#: - the sessions: sims/ but its studies/ and pictures/ folders (sims/foxglove_layout.py, the
+#:   Foxglove layout, counts: it follows the log's channels; the studies derive configurations,
+#:   whose values reach the jobs through their parameters, so editing a study reruns only what it
+#:   changes; the plants' pictures are drawn by no session);
+#: - a configuration's claims: analysis/ but its studies/ (the studies' own tables), figures/
+#:   (drawing only) and docs/ (the docs' tables: no rule runs them);
+#: - a guidelines batch: both, with the sweeps' definitions and their reduction to rows (the
+#:   guidelines study's sims/studies/guidelines.py and analysis/studies/guidelines/sweep.py).
+SIMS_CODE = _outside(_code(sims), SIMS_ROOT, "studies", "pictures")
+ANALYSIS_CODE = _code(analysis)
+CLAIMS_CODE = _outside(ANALYSIS_CODE, ANALYSIS_ROOT, "studies", "figures", "docs")
+BATCH_CODE = [
+    *SIMS_CODE,
+    *CLAIMS_CODE,
+    str(SIMS_ROOT / "studies" / "guidelines.py"),
+    str(ANALYSIS_ROOT / "studies" / "guidelines" / "sweep.py"),
+]
+#: - a convergence batch: the sessions' and the claims' code, with the study's configurations and
+#:   its batches' reduction (not its tables: editing those reruns no session).
+CONVERGENCE_CODE = [
+    *SIMS_CODE,
+    *CLAIMS_CODE,
+    str(SIMS_ROOT / "studies" / "convergence.py"),
+    str(ANALYSIS_ROOT / "studies" / "convergence" / "batch.py"),
+]
+#: - the baselines' tables: the claims' code and the baselines' comparisons (not their figure).
+BASELINES_CODE = [*CLAIMS_CODE, str(ANALYSIS_ROOT / "studies" / "baselines.py")]
+#: The stages' code sets by name: each is one digest file (workflow/rules/code.smk), the one code
+#: input of the rules that run it.
+CODE = {
+    "sims": SIMS_CODE,
+    "claims": CLAIMS_CODE,
+    "analysis": ANALYSIS_CODE,
+    "batch": BATCH_CODE,
+    "convergence": CONVERGENCE_CODE,
+    "baselines": BASELINES_CODE,
+}
+
+#: The scripts of a configuration's run: its identification, sessions, per-session and pooled
+#: tables and claims (the rules on {root}); a study's outcome adds its own.
+RUN_SCRIPTS = _scripts(
+    "identify",
+    "ramp",
+    "identified_vs_true",
+    "simulate",
+    "peaks",
+    "hold_metrics",
+    "stats",
+    "sec6_stats",
+    "claims",
+)
+#: Each study's code set: the package code and the scripts its outcomes are made from. What a
+#: study derives from the config (sims/studies/) reaches its outcomes through their
+#: configuration, which the record digests apart, so editing a study's derivation remakes only
+#: the outcomes whose configuration it changes.
+STUDY_CODE = {
+    "panel": [
+        *SIMS_CODE,
+        *BASELINES_CODE,
+        str(SIMS_ROOT / "studies" / "outcomes.py"),
+        *RUN_SCRIPTS,
+        *_scripts("baselines_table", "panel_outcome"),
+    ],
+    "realism": [*SIMS_CODE, *CLAIMS_CODE, *RUN_SCRIPTS],
+    "engines": [
+        *SIMS_CODE,
+        *CLAIMS_CODE,
+        str(ANALYSIS_ROOT / "studies" / "engines.py"),
+        *RUN_SCRIPTS,
+        *_scripts("engines_outcome"),
+    ],
+    "guidelines": [*BATCH_CODE, *_scripts("identify", "guidelines_batch")],
+    "convergence": [
+        *CONVERGENCE_CODE,
+        *_scripts("identify", "convergence_batch", "convergence_identify"),
+    ],
+}
+
+
+def study_code_sha256() -> dict[str, str]:
+    """{study: the SHA-256 of its code set's digest text (``sims.files.code_digest``)}, read now."""
+    return {
+        study: hashlib.sha256(code_digest(paths, REPOSITORY).encode("utf-8")).hexdigest()
+        for study, paths in STUDY_CODE.items()
+    }
+
+
+def records(config: Mapping, configurations: Mapping[str, Mapping]) -> dict[str, str]:
+    """{id: the provenance record its outcome gets if made now} of every study outcome of
+    ``config`` (:func:`sims.studies.study_ids`)."""
+    code = study_code_sha256()
+    out = {}
+    for i in study_ids(config):
+        inputs = provenance.inputs(config, i, configurations)
+        out[i] = provenance.record(code[i.partition("/")[0]], inputs)
+    return out
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``python -m workflow.code_sets record [ID ...]``: write the records at hand beside the
+    committed outcomes named (default: every one), marking them current. Only for outcomes known
+    to be what the code at hand makes: after a change shown not to move them (regenerated and
+    compared byte for byte, .ci/recheck_studies.py), or when the records are first written."""
+    import argparse
+
+    from sims.config import load
+    from sims.studies import configurations, outcome_path
+
+    parser = argparse.ArgumentParser(prog="python -m workflow.code_sets", description=main.__doc__)
+    parser.add_argument("command", choices=["record"])
+    parser.add_argument("ids", nargs="*", metavar="ID", help="e.g. panel/m07 (default: all)")
+    parser.add_argument("--results", default="results", help="the results root (default results)")
+    args = parser.parse_args(argv)
+    config = load()
+    expected = records(config, configurations(config))
+    unknown = sorted(set(args.ids) - set(expected))
+    if unknown:
+        parser.error(f"{unknown[0]} is not a study configuration of this config (e.g. panel/m07)")
+    written = 0
+    for i in args.ids or expected:
+        path = Path(args.results) / outcome_path(i)
+        if path.is_file():
+            provenance.write_record(path, expected[i])
+            written += 1
+    print(f"provenance: {written} records written under {args.results}/")
+
+
+if __name__ == "__main__":
+    main()
