@@ -23,7 +23,15 @@ from collections.abc import Mapping
 
 from sims.config import ConfigError
 
-__all__ = ["IDENTIFY", "batch_config", "batch_ids", "check_convergence", "parse_id"]
+__all__ = [
+    "IDENTIFY",
+    "batch_config",
+    "batch_ids",
+    "batch_seeds",
+    "check_convergence",
+    "follow_up_ids",
+    "parse_id",
+]
 
 #: The experiment name of an identification batch.
 IDENTIFY = "identify"
@@ -43,6 +51,24 @@ def batch_ids(config: Mapping) -> list[str]:
                 for case in cases
                 for k in c["substeps"]
             ]
+    return out + follow_up_ids(config)
+
+
+def follow_up_ids(config: Mapping) -> list[str]:
+    """The second stage's batches, ``convergence/<setup>/<experiment>/<case>/s<k>-n<N>``: seeds
+    ``convergence.seeds`` … N − 1 (N = ``convergence.follow_up_seeds``) of each case and step of
+    ``convergence.follow_ups`` and of the finest step of that case, so that its statistics at
+    that step are compared with the finest's over N paired seeds (a statistic that disagrees at
+    the first stage's seeds is settled by more seeds, not by a looser criterion)."""
+    c = config["convergence"]
+    n, finest = c.get("follow_up_seeds", c["seeds"]), max(c["substeps"])
+    out: list[str] = []
+    for entry in c.get("follow_ups", []):
+        setup, experiment, case, k = entry.split("/")
+        for step in (int(k), finest):
+            batch = f"convergence/{setup}/{experiment}/{case}/s{step}-n{n}"
+            if batch not in out:
+                out.append(batch)
     return out
 
 
@@ -52,7 +78,15 @@ def parse_id(batch_id: str) -> tuple[str, str, str | None, int]:
     if parts[0] != "convergence" or len(parts) not in (4, 5) or not parts[-1].startswith("s"):
         raise ValueError(f"{batch_id!r} is not a convergence batch id")
     case = parts[3] if len(parts) == 5 else None
-    return parts[1], parts[2], case, int(parts[-1][1:])
+    return parts[1], parts[2], case, int(parts[-1][1:].partition("-")[0])
+
+
+def batch_seeds(config: Mapping, batch_id: str) -> range:
+    """The session seeds a batch runs: 0 … ``convergence.seeds`` − 1, or a follow-up's
+    ``convergence.seeds`` … N − 1 (its id ends in ``-n<N>``)."""
+    first = int(config["convergence"]["seeds"])
+    _, _, n = batch_id.rpartition("/")[2].partition("-n")
+    return range(first, int(n)) if n else range(first)
 
 
 def batch_config(config: Mapping, setup: str, experiment: str, substeps: int) -> dict:
@@ -82,3 +116,19 @@ def check_convergence(config: Mapping) -> None:
     for key in ("cases", "sec6_cases"):
         if len(set(c[key])) != len(c[key]):
             raise ConfigError(f"convergence.{key} = {c[key]!r} is not allowed: a case twice")
+    follow_ups = c.get("follow_ups", [])
+    n = c.get("follow_up_seeds", c["seeds"])
+    if follow_ups and n <= c["seeds"]:
+        raise ConfigError(
+            f"convergence.follow_up_seeds = {n!r} is not allowed with follow_ups: it must exceed "
+            f"convergence.seeds ({c['seeds']}), the follow-ups running the seeds between"
+        )
+    for entry in follow_ups:
+        _, experiment, case, k = entry.split("/")  # the schema checks the form
+        cases = c["cases"] if experiment == "sec5" else c["sec6_cases"]
+        if case not in cases or int(k) not in steps or int(k) == max(steps):
+            raise ConfigError(
+                f"convergence.follow_ups: {entry!r} is not allowed: its case must be one of the "
+                f"study's {experiment} cases ({', '.join(cases)}) and its step one of "
+                f"convergence.substeps but the finest ({', '.join(map(str, sorted(steps)[:-1]))})"
+            )

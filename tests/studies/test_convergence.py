@@ -20,7 +20,14 @@ from analysis.studies.convergence.tables import (
 )
 from sims.config import ConfigError, load
 from sims.studies import outcome_path, study_ids
-from sims.studies.convergence import batch_config, batch_ids, check_convergence, parse_id
+from sims.studies.convergence import (
+    batch_config,
+    batch_ids,
+    batch_seeds,
+    check_convergence,
+    follow_up_ids,
+    parse_id,
+)
 
 
 @pytest.fixture(scope="module")
@@ -144,7 +151,7 @@ def test_batches_cover_every_case_and_step_and_are_committed_outcomes(config):
     c = config["convergence"]
     ids = batch_ids(config)
     per_setup = len(c["substeps"]) * (1 + len(c["cases"]) + len(c["sec6_cases"]))
-    assert len(ids) == len(set(ids)) == 2 * per_setup
+    assert len(ids) == len(set(ids)) == 2 * per_setup + len(follow_up_ids(config))
     assert parse_id("convergence/B/sec5/CD/s16") == ("B", "sec5", "CD", 16)
     assert parse_id("convergence/A/identify/s8") == ("A", "identify", None, 8)
     assert set(ids) <= set(study_ids(config))
@@ -167,6 +174,9 @@ def test_a_batch_config_changes_the_step_and_the_cycles_only(config):
     [
         ("substeps", [4, 4], r"convergence.substeps = \[4, 4\] is not allowed: it must hold two"),
         ("cases", ["C", "C"], r"convergence.cases = \['C', 'C'\] is not allowed: a case twice"),
+        ("follow_ups", ["B/sec5/CD/32"], r"follow_ups: 'B/sec5/CD/32' is not allowed: .* but the"),
+        ("follow_ups", ["A/sec5/alpha_H/4"], r"'A/sec5/alpha_H/4' is not allowed: its case must"),
+        ("follow_up_seeds", 8, r"convergence.follow_up_seeds = 8 is not allowed with follow_ups"),
     ],
 )
 def test_bad_convergence_settings_are_refused_naming_the_key(config, key, value, message):
@@ -174,6 +184,38 @@ def test_bad_convergence_settings_are_refused_naming_the_key(config, key, value,
     bad["convergence"][key] = value
     with pytest.raises(ConfigError, match=message):
         check_convergence(bad)
+
+
+def test_a_follow_up_adds_seeds_at_its_step_and_the_finest(config):
+    cfg = copy.deepcopy(config)
+    cfg["convergence"] |= {"seeds": 8, "follow_up_seeds": 32, "follow_ups": ["B/sec5/PD/8"]}
+    cfg["convergence"]["follow_ups"].append("B/sec5/PD/16")
+    # the finest step's seeds once, whatever the number of follow-ups of the case
+    assert follow_up_ids(cfg) == [
+        "convergence/B/sec5/PD/s8-n32",
+        "convergence/B/sec5/PD/s32-n32",
+        "convergence/B/sec5/PD/s16-n32",
+    ]
+    assert batch_seeds(cfg, "convergence/B/sec5/PD/s8-n32") == range(8, 32)
+    assert batch_seeds(cfg, "convergence/B/sec5/PD/s8") == range(8)
+    assert parse_id("convergence/B/sec5/PD/s32-n32") == ("B", "sec5", "PD", 32)
+    assert outcome_path("convergence/B/sec5/PD/s8-n32") == "convergence/B/sec5/PD/s8-n32.csv"
+
+
+def test_a_follow_ups_seeds_pair_with_the_finest_steps_in_the_table():
+    """Seeds 0–7 at every step, 0–31 at 4 and 32: step 4's difference pairs 32 seeds, step 8's
+    8, and the finest step's row counts its 32 sessions."""
+    rng = np.random.default_rng(0)
+    rows = []
+    for k, seeds in ((4, 32), (8, 8), (32, 32)):
+        for seed in range(seeds):
+            rows.append(
+                {"setup": "A", "experiment": "sec5", "case": "P", "seed": seed, "substeps": k}
+                | {"statistic": "peak_force_n +x", "value": 10.0 + rng.normal()}
+            )
+    table = step_table(pd.DataFrame(rows), 0.95).set_index("substeps")
+    assert table.loc[4, "n_sessions"] == table.loc[32, "n_sessions"] == 32
+    assert table.loc[8, "n_sessions"] == 8
 
 
 def test_a_tiny_batch_runs_every_seed_and_reduces_it(config):

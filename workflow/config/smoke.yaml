@@ -35,6 +35,8 @@ guidelines:           # the guidelines' whole path on the two members, two value
 convergence:          # the convergence study's whole path: two steps, two seeds, two cases, one cycle
   substeps: [2, 4]
   seeds: 2
+  follow_up_seeds: 3  # the second stage's path: one more seed of A's C at both steps
+  follow_ups: [A/sec5/C/2]
   sec5_cycles: 1
   cases: [NC, C]
   sec6_cases: [alpha_N]

@@ -6,6 +6,7 @@
 # step each setup's statistics agree at, and the figure of the means against the step.
 
 from sims.studies.convergence import batch_ids as convergence_batch_ids
+from sims.studies.convergence import batch_seeds
 
 CONVERGENCE_BATCHES = convergence_batch_ids(config)
 CONVERGENCE_CASES = "|".join(config["convergence"]["cases"] + config["convergence"]["sec6_cases"])
@@ -42,6 +43,29 @@ rule convergence_batch:
         experiment="sec5|sec6",
         case=CONVERGENCE_CASES,
         substeps=r"\d+",
+    script:
+        "../scripts/convergence_batch.py"
+
+
+rule convergence_follow_up:
+    """The second stage: more seeds of one case at one step (sims.studies.convergence.follow_up_ids)."""
+    input:
+        friction=reference("identified/{setup}.json"),
+        code=code("convergence"),
+    output:
+        reference("convergence/{setup}/{experiment}/{case}/s{substeps}-n{seeds}.csv"),
+    log:
+        reference("convergence/{setup}/{experiment}/{case}/s{substeps}-n{seeds}.log"),
+    params:
+        config=convergence_config(),
+        seeds=lambda w: list(batch_seeds(config, f"convergence/{w.setup}/{w.experiment}/{w.case}/s{w.substeps}-n{w.seeds}")),
+        record=lambda w: RECORDS[f"convergence/{w.setup}/{w.experiment}/{w.case}/s{w.substeps}-n{w.seeds}"],
+    wildcard_constraints:
+        setup=not_taken("[AB]", "convergence/", ".csv"),
+        experiment="sec5|sec6",
+        case=CONVERGENCE_CASES,
+        substeps=r"\d+",
+        seeds=r"\d+",
     script:
         "../scripts/convergence_batch.py"
 

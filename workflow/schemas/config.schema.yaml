@@ -658,6 +658,24 @@ properties:
         type: integer
         minimum: 2
         default: 8
+      follow_up_seeds:
+        description: >
+          Seeds 0 … follow_up_seeds − 1 for the follow-ups: each case and step of follow_ups,
+          and the finest step of its case, run seeds seeds … follow_up_seeds − 1 more (at least
+          seeds + 1 where follow_ups names any).
+        type: integer
+        minimum: 2
+        default: 32
+      follow_ups:
+        description: >
+          The second stage: cases whose statistics at a step are measured again over
+          follow_up_seeds seeds, each "<setup>/<experiment>/<case>/<substeps>" (e.g.
+          "B/sec5/CD/4"), a step of substeps but the finest; the finest step of the case gets the
+          same seeds.
+        type: array
+        uniqueItems: true
+        items: {type: string, pattern: "^[AB]/(sec5|sec6)/[A-Za-z0-9_]+/[0-9]+$"}
+        default: []
       sec5_cycles:
         description: Sec. 5 cycles of a study session.
         type: integer

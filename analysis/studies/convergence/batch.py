@@ -9,7 +9,7 @@ per-movement metrics (:func:`batch_table`); an identification batch becomes the 
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterable, Mapping
 
 import pandas as pd
 
@@ -29,11 +29,13 @@ def batch_table(
     substeps: int,
     friction_file: str | None,
     progress: Callable[[str], None] = lambda _: None,
+    seeds: Iterable[int] | None = None,
 ) -> pd.DataFrame:
-    """Run one batch's sessions (seeds 0 … ``convergence.seeds`` − 1) in memory and return their
-    rows: Sec. 5's windowed peaks (analysis.peaks) or Sec. 6.2's per-movement metrics
-    (analysis.hold), each with ``status`` (``ok``, or why the session left the physical regime)
-    and ``stopped_s`` (when the lab's stop rule ended it; NaN for a whole session)."""
+    """Run one batch's sessions (``seeds``; default 0 … ``convergence.seeds`` − 1, a follow-up's
+    those of :func:`sims.studies.convergence.batch_seeds`) in memory and return their rows:
+    Sec. 5's windowed peaks (analysis.peaks) or Sec. 6.2's per-movement metrics (analysis.hold),
+    each with ``status`` (``ok``, or why the session left the physical regime) and ``stopped_s``
+    (when the lab's stop rule ended it; NaN for a whole session)."""
     from sims.experiment import run
     from sims.log import to_frame
     from sims.regime import RegimeError
@@ -42,7 +44,7 @@ def batch_table(
     cfg = batch_config(config, setup, experiment, substeps)
     head = {"setup": setup, "experiment": experiment, "case": case, "substeps": substeps}
     frames = []
-    for seed in range(config["convergence"]["seeds"]):
+    for seed in range(config["convergence"]["seeds"]) if seeds is None else seeds:
         progress(f"{setup} {experiment} {case} at {substeps} substeps: seed {seed}")
         try:
             log = run(setup, case, seed, cfg, None, experiment, friction_file)
