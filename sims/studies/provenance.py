@@ -24,7 +24,7 @@ import json
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
-from sims.errors import UserError
+from sims.config import ConfigError
 from sims.files import write_text
 
 __all__ = [
@@ -129,7 +129,7 @@ def requested(value: object, ids: Iterable[str]) -> set[str]:
 
     Raises
     ------
-    UserError
+    sims.config.ConfigError
         Naming the key, the item and what is allowed, for anything else.
     """
     ids = list(ids)
@@ -137,7 +137,7 @@ def requested(value: object, ids: Iterable[str]) -> set[str]:
         return set()
     items = [value] if isinstance(value, str) else value
     if not isinstance(items, list):
-        raise UserError(
+        raise ConfigError(
             f"regenerate: {value!r} is not a list; allowed: a list of 'all', a study's name "
             f"({', '.join(STUDY_NAMES)}) or a configuration's id (e.g. panel/m07)"
         )
@@ -151,7 +151,7 @@ def requested(value: object, ids: Iterable[str]) -> set[str]:
             out.add(item)
         else:
             example = ids[0] if ids else "panel/m07"
-            raise UserError(
+            raise ConfigError(
                 f"regenerate: {item!r} is neither 'all', a study ({', '.join(STUDY_NAMES)}) nor "
                 f"a configuration of this config (e.g. {example})"
             )

@@ -7,8 +7,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from sims.config import load
-from sims.errors import UserError
+from sims.config import ConfigError, load
 from sims.studies import configurations, study_ids
 from sims.studies.provenance import (
     NOT_A_RUN,
@@ -81,7 +80,7 @@ def test_regenerate_names_all_a_study_or_an_id():
     assert requested(["all"], IDS) == set(IDS)
     assert requested(["panel"], IDS) == {"panel/m01", "panel/m02"}
     assert requested(["realism/stiction", "panel/m02"], IDS) == {"realism/stiction", "panel/m02"}
-    with pytest.raises(UserError, match=r"regenerate: 'panel/m9' is neither"):
+    with pytest.raises(ConfigError, match=r"regenerate: 'panel/m9' is neither"):
         requested(["panel/m9"], IDS)
-    with pytest.raises(UserError, match=r"regenerate: 3 is not a list"):
+    with pytest.raises(ConfigError, match=r"regenerate: 3 is not a list"):
         requested(3, IDS)

@@ -268,6 +268,12 @@ WORKFLOW_CASES = [
     ("baseline-unknown", ["baseline_cases=[PID]"], "baseline_cases"),
     ("engine-unknown", ["engine=bullet"], "engine: 'bullet' is not one of"),
     ("engines-one-seed", ["engines={seeds: [0]}"], "engines.seeds"),
+    ("regenerate-unknown", ["regenerate=[panel/m99]"], "regenerate: 'panel/m99' is neither"),
+    (
+        "follow-up-at-the-finest-step",
+        ["convergence={follow_ups: [B/sec5/CD/32]}"],
+        "convergence.follow_ups: 'B/sec5/CD/32' is not allowed",
+    ),
     (
         "halvings-negative",
         ["identification={velocity_gain_halvings: -1}"],
