@@ -204,8 +204,9 @@ def summary(
         f"made by this run: {sum(files.values())} files under {root}/ ("
         + (", ".join(f"{k} {v}" for k, v in sorted(files.items())) or "none")
         + f"); study outcomes: {len(made)} ({by_study(made)})",
-        f"read as committed (current: their provenance records are the code and config at "
-        f"hand): {len(taken)} study outcomes ({by_study(taken)})",
+        f"current, so not made again (read as committed where a target needs them; their "
+        f"provenance records are the code and config at hand): {len(taken)} study outcomes "
+        f"({by_study(taken)})",
     ]
     if commits:
         ranked = sorted(commits.items(), key=lambda kv: (-kv[1], kv[0]))
