@@ -35,13 +35,15 @@ def _panel(ax, rows: pd.DataFrame) -> None:
     ax.set_xscale("log", base=2)
     ax.set_xticks(steps, [str(k) for k in steps], fontsize=7)
     ax.minorticks_off()
+    rows_k = list(stopped.sort_values("substeps").itertuples())
     shares = [
-        f"{r.mean * r.n_sessions:.0f}/{r.n_sessions} at {r.substeps}"
-        for r in stopped.sort_values("substeps").itertuples()
-        if r.mean > 0
+        f"{r.mean * r.n_sessions:.0f}/{r.n_sessions} at {r.substeps}" for r in rows_k if r.mean > 0
     ]
-    if shares:
+    if shares and all(r.mean == 1 for r in rows_k):  # the short form: it fits the panel
+        text = "stopped: every session at every step"
+    elif shares:
         text = "stopped: " + ", ".join(shares)
+    if shares:
         ax.text(0.02, 0.98, text, transform=ax.transAxes, fontsize=6, va="top")
     ax.legend(fontsize=6, loc="best")
 
