@@ -108,7 +108,7 @@ setup_b:
     viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # [chosen] a straight symmetric Φ equal to the Coulomb level at 1 rad/s
     gravity_m_per_s2: 9.81                     # [constant] standard gravity
     solver_inner_iterations: 50                # [chosen] Bullet's inner iterations for the three coupled friction motors: a held arm sticks exactly from 20 (10 let it creep 0.10 count/s, 15 1e-4: tests/physics/test_solver_iterations.py), and with 10 case C's −x peaks at 4 substeps were 93 N against 19 at 32 (the convergence study); 50 gives 2.5× that margin, and with it the 4-substep C −x agrees with 32's over 32 seeds (docs/model.md, "The physics step"); it costs a Setup B session about 17 % more CPU than 10
-    physics_substeps: 4                        # [chosen] kept: at 8 seeds the convergence study finds no step below 32 whose every statistic agrees with 32's, on either setup, and the differences at 4 are CD +x −0.53 N (one seed sd) and α_H's hold velocity +14 µm/s (0.08 %); the step is open (docs/model.md, "The physics step")
+    physics_substeps: 4                        # [chosen] kept, not converged by the study's criterion: over 32 seeds where 8 disagreed, Setup B's statistics at 8 substeps all agree with 32's, and at 4 CD −y is 5.8 N (12 %) below (at 16 PD −x 0.24 N); the study picks 32, the step is open, and the claims at 8 substeps on Setup B are the next measurement (docs/model.md, "The physics step")
   compensator:
     stiffness_nm_per_rad: 5.0e+4               # K, Sec. 5.2
     alpha_per_s: 20.0                          # α, Sec. 5.2
