@@ -355,7 +355,11 @@ def test_the_convergence_study_compares_every_statistic_with_the_finest_step(smo
         *(f"peak_force_n {d}" for d in ("+x", "+y", "-x", "-y")),
     }
     coarse = table[table["substeps"] == 2]
-    assert coarse["agrees"].isin([True, False]).all() and (coarse["n_sessions"] <= 2).all()
+    assert coarse["agrees"].isin([True, False]).all()
+    # the smoke config's follow-up: A's C over one seed more at both steps, the rest over 2
+    follow_up = (table["setup"] == "A") & (table["case"] == "C")
+    assert (table.loc[follow_up, "n_sessions"] == 3).all()
+    assert (table.loc[~follow_up, "n_sessions"] <= 2).all()
     steps = pd.read_csv(smoke / "tables" / "convergence_steps.csv")
     assert set(steps["setup"]) == {"A", "B"} and steps.groupby("setup")["chosen"].sum().le(1).all()
     identified = pd.read_csv(smoke / "tables" / "convergence_identified.csv")
