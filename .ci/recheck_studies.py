@@ -44,7 +44,6 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the workflow's o
 from sims.config import load
 from sims.numerics import SUFFIX, platform, recorded
 from sims.studies import (
-    configurations,
     coverage_by_sampling,
     outcome_path,
     sample,
@@ -52,8 +51,7 @@ from sims.studies import (
     study_ids,
 )
 from sims.studies.guidelines import SWEEPS, batch_points
-from sims.studies.provenance import current
-from workflow.code_sets import records as provenance_records
+from workflow.code_sets import stale_records
 
 #: Job-seconds of one panel member's, realism variant's or engines configuration on this kind of
 #: machine (measured: panel member 3 regenerated alone, 189 s user + 9 s system; an engines
@@ -302,8 +300,7 @@ def main() -> None:
     # every committed outcome not listed stale must say it is current (its provenance record the
     # code and config at hand): else the default target would make it again, and the committed
     # tables would not be what the code makes
-    expected = provenance_records(config, configurations(config))
-    not_current = [i for i in ids if not current(root / outcome_path(i), expected[i])]
+    not_current = stale_records(config, ids, root)
     if not_current:
         studies = sorted({i.split("/")[0] for i in not_current})
         print(

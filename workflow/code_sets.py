@@ -146,6 +146,15 @@ def records(config: Mapping, configurations: Mapping[str, Mapping]) -> dict[str,
     return out
 
 
+def stale_records(config: Mapping, ids: list[str], root: str | Path) -> list[str]:
+    """The ids of ``ids`` whose committed outcome under ``root`` is not current (its record is
+    not the one the code and config at hand give, :func:`records`)."""
+    from sims.studies import configurations, outcome_path
+
+    expected = records(config, configurations(config))
+    return [i for i in ids if not provenance.current(Path(root) / outcome_path(i), expected[i])]
+
+
 def main(argv: list[str] | None = None) -> None:
     """``python -m workflow.code_sets record [ID ...]``: write the records at hand beside the
     committed outcomes named (default: every one), marking them current. Only for outcomes known

@@ -84,3 +84,16 @@ def test_regenerate_names_all_a_study_or_an_id():
         requested(["panel/m9"], IDS)
     with pytest.raises(ConfigError, match=r"regenerate: 3 is not a list"):
         requested(3, IDS)
+
+
+def test_an_outcome_without_its_record_is_named_stale(tmp_path):
+    from workflow.code_sets import records, stale_records
+
+    config = load()
+    outcome = tmp_path / "panel" / "m05" / "outcome.json"
+    outcome.parent.mkdir(parents=True)
+    outcome.write_text("{}")
+    assert stale_records(config, ["panel/m05"], tmp_path) == ["panel/m05"]
+    expected = records(config, configurations(config))["panel/m05"]
+    (tmp_path / "panel" / "m05" / "outcome.json.provenance").write_text(expected)
+    assert stale_records(config, ["panel/m05"], tmp_path) == []
