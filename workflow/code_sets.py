@@ -15,7 +15,7 @@ put in. The scripts are named, a rule each (a new rule of a configuration's run 
 from __future__ import annotations
 
 import hashlib
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 
 import analysis
@@ -153,6 +153,31 @@ def stale_records(config: Mapping, ids: list[str], root: str | Path) -> list[str
 
     expected = records(config, configurations(config))
     return [i for i in ids if not provenance.current(Path(root) / outcome_path(i), expected[i])]
+
+
+def commits_of(paths: Iterable[str], folders: Iterable[str]) -> dict[str, str]:
+    """{path: the short hash of the last commit that changed it} for the ``paths`` that git
+    knows, read from one ``git log`` of ``folders``; empty outside a git checkout."""
+    import subprocess
+
+    wanted = set(paths)
+    try:
+        log = subprocess.run(
+            ["git", "log", "--format=@%h", "--name-only", "--", *folders],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout
+    except (OSError, subprocess.CalledProcessError):
+        return {}
+    out: dict[str, str] = {}
+    commit = ""
+    for line in log.splitlines():
+        if line.startswith("@"):
+            commit = line[1:]
+        elif line in wanted and line not in out:
+            out[line] = commit
+    return out
 
 
 def main(argv: list[str] | None = None) -> None:

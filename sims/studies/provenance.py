@@ -158,31 +158,6 @@ def requested(value: object, ids: Iterable[str]) -> set[str]:
     return out
 
 
-def commits_of(paths: Iterable[str], folders: Iterable[str]) -> dict[str, str]:
-    """{path: the short hash of the last commit that changed it} for the ``paths`` that git
-    knows, read from one ``git log`` of ``folders``; empty outside a git checkout."""
-    import subprocess
-
-    wanted = set(paths)
-    try:
-        log = subprocess.run(
-            ["git", "log", "--format=@%h", "--name-only", "--", *folders],
-            capture_output=True,
-            text=True,
-            check=True,
-        ).stdout
-    except (OSError, subprocess.CalledProcessError):
-        return {}
-    out: dict[str, str] = {}
-    commit = ""
-    for line in log.splitlines():
-        if line.startswith("@"):
-            commit = line[1:]
-        elif line in wanted and line not in out:
-            out[line] = commit
-    return out
-
-
 def summary(
     taken: Mapping[str, str], made: Iterable[str], files: Mapping[str, int], root: str
 ) -> list[str]:

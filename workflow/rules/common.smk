@@ -20,6 +20,7 @@ from workflow.code_sets import (
     REPOSITORY,
     SIMS_CODE,
     SIMS_ROOT,
+    commits_of,
     records,
 )
 
@@ -261,7 +262,7 @@ def report_provenance():
     it read as committed, with the commit that last changed each (sims.studies.provenance)."""
     study_roots = [f"{RESULTS}/{s}" for s in provenance.STUDY_NAMES]
     outcome_of = {i: f"{RESULTS}/{outcome_path(i)}" for i in RECORDS}
-    commits = provenance.commits_of([outcome_of[i] for i in TAKEN], study_roots)
+    commits = commits_of([outcome_of[i] for i in TAKEN], study_roots)
     taken = {i: commits.get(outcome_of[i], "") for i in TAKEN}
     made = [
         i for i, p in outcome_of.items()
