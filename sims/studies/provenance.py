@@ -14,7 +14,7 @@ config changed), is missing, is listed in ``stale.txt`` or is asked for with the
 ``regenerate`` (:func:`requested`) is made again by its rules, which write its record anew.
 
 The digests are of inputs, as Snakemake's own rerun triggers are; what a study's code set holds
-is the workflow's (``workflow/rules/common.smk``, ``STUDY_CODE``).
+is the workflow's (``workflow/code_sets.py``, ``STUDY_CODE``).
 """
 
 from __future__ import annotations
