@@ -252,3 +252,70 @@ def test_settings_are_compared_as_steps_against_the_largest():
     row = table[(table["statistic"] == "peak_force_n +x") & (table["setting"] == 20)]
     assert row["reference"].item() == 50 and row["difference"].item() == 1.0
     assert not row["agrees"].item()  # the same shift in both seeds: no interval holds 0
+
+
+def _batch_rows(values, seeds=(0, 1, 2), substeps=4):
+    return pd.DataFrame(
+        {
+            "setup": "B",
+            "experiment": "sec5",
+            "case": "CD",
+            "substeps": substeps,
+            "seed": list(seeds),
+            "status": "ok",
+            "stopped_s": math.nan,
+            "direction": "-y",
+            "peak_force_n": values,
+        }
+    )
+
+
+def test_a_variant_is_compared_with_each_reference_over_the_seeds_both_have():
+    """A variant of seeds 0–2 against a same-step batch of seeds 0–3 and a finest of 0–2: the
+    pairing drops seed 3, the differences are the known shifts (+1 in every seed; 0, ±1)."""
+    from analysis.studies.convergence.variant import compare
+
+    variant = _batch_rows([2.0, 3.0, 4.0])
+    same = _batch_rows([1.0, 2.0, 3.0, 100.0], seeds=(0, 1, 2, 3))
+    finest = _batch_rows([2.0, 4.0, 3.0], substeps=32)
+    table = compare(variant, {"same": same, "finest": finest}, 0.95).set_index("reference")
+    table = table[table.statistic == "peak_force_n -y"]
+    assert table.loc["same", "reference_mean"] == 2.0  # seed 3's 100 N left out
+    assert table.loc["same", "difference"] == 1.0 and not table.loc["same", "agrees"]
+    assert table.loc["finest", "difference"] == 0.0 and table.loc["finest", "agrees"]
+    assert (table["n_sessions"] == 3).all()
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--case", "XX"], "--case 'XX': choose one of NC, C, CD, P, PD"),
+        (["--case", "CD", "--seeds", "1"], "--seeds 1: a paired comparison needs 2 or more"),
+        (["--case", "CD", "--set", "setup_b.plant.nope=1"], "no such key"),
+    ],
+)
+def test_a_bad_variant_is_refused_naming_what_is_wrong(tmp_path, capsys, args, message):
+    """Refused before any session: an unknown case, too few seeds, an unknown key."""
+    from analysis.studies.convergence.variant import main
+
+    (tmp_path / "identified").mkdir()
+    (tmp_path / "identified" / "B.json").write_text("{}")
+    argv = ["--setup", "B", "--substeps", "4", "--results", str(tmp_path), "--out", "x.csv"]
+    with pytest.raises(SystemExit):
+        main([*argv, *args])
+    assert message in capsys.readouterr().err
+
+
+def test_a_variant_needs_the_identification_and_a_committed_batch(tmp_path, capsys):
+    """Without the identification, or with no committed batch to compare with, it says which."""
+    from analysis.studies.convergence.variant import main
+
+    argv = ["--setup", "B", "--case", "CD", "--substeps", "4", "--out", "x.csv"]
+    with pytest.raises(SystemExit):
+        main([*argv, "--results", str(tmp_path)])
+    assert "identified/B.json is missing: make it with" in capsys.readouterr().err
+    (tmp_path / "identified").mkdir()
+    (tmp_path / "identified" / "B.json").write_text("{}")
+    with pytest.raises(SystemExit):
+        main([*argv, "--results", str(tmp_path)])
+    assert "no committed batch to compare with" in capsys.readouterr().err

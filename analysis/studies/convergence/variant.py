@@ -1,0 +1,139 @@
+"""One convergence batch under a changed setting, compared with the committed batches: how a
+suspect of the step dependence is measured, one at a time (docs/model.md, "The physics step").
+
+The batch runs as the study's do (:func:`analysis.studies.convergence.batch.batch_table`: the
+committed identification, the same seeds, in memory), with ``--set`` overrides of the
+configuration. Its session means are compared, paired by seed, with the committed batch at the
+same step (does the setting move the statistic?) and with the committed finest step (does it close
+the gap?), or with the steps ``--against`` names (a step finer than the study's: is its finest
+converged?). With no override it remakes the committed rows. Usage::
+
+    uv run python -m analysis.studies.convergence.variant --setup B --case CD --substeps 4 \\
+        --seeds 32 --set setup_b.plant.solver_inner_iterations=100 --out /tmp/B-CD-s4-it100.csv
+
+Not part of the workflow: a variant is a measurement for the docs, not a result.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from collections.abc import Mapping
+from pathlib import Path
+
+import pandas as pd
+
+from analysis.studies.convergence.tables import session_means, step_table
+
+__all__ = ["committed_rows", "compare", "main"]
+
+
+def committed_rows(
+    root: Path, setup: str, experiment: str, case: str, substeps: int
+) -> pd.DataFrame:
+    """The committed rows of one case at one step: its first-stage batch and every follow-up
+    (``s<k>.csv``, ``s<k>-n<N>.csv``), or an empty frame."""
+    folder = root / "convergence" / setup / experiment / case
+    paths = sorted(folder.glob(f"s{substeps}.csv")) + sorted(folder.glob(f"s{substeps}-n*.csv"))
+    frames = [pd.read_csv(p) for p in paths]
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()
+
+
+def compare(
+    variant: pd.DataFrame,
+    references: Mapping[str, pd.DataFrame],
+    confidence: float,
+    tolerances: Mapping[str, float] | None = None,
+) -> pd.DataFrame:
+    """Per statistic, the variant's session means against each reference's (``references``:
+    label → batch rows), paired over the seeds both have: one row a statistic and reference, with
+    ``reference``, the variant's ``mean``, the reference's ``reference_mean``, the ``difference``
+    (variant − reference) with its interval (``low``, ``high``), ``p_paired`` and ``agrees`` as
+    :func:`~analysis.studies.convergence.tables.step_table` gives them."""
+    mine = session_means(variant)
+    out = []
+    for label, rows in references.items():
+        theirs = session_means(rows)
+        theirs = theirs[theirs.seed.isin(mine.seed)]
+        both = pd.concat([mine.assign(substeps=0), theirs.assign(substeps=1)], ignore_index=True)
+        table = step_table(both, confidence, tolerances)
+        ref = table[table.substeps == 1].set_index("statistic")["mean"]
+        mine_row = table[table.substeps == 0]
+        out.append(mine_row.assign(reference=label, reference_mean=mine_row.statistic.map(ref)))
+    columns = ["statistic", "reference", "n_sessions", "mean", "reference_mean"]
+    columns += ["difference", "low", "high", "p_paired", "agrees"]
+    return pd.concat(out, ignore_index=True)[columns]
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the variant batch, write its rows (``--out``) and print its comparison."""
+    from analysis.studies.convergence.batch import batch_table
+    from sims.config import ConfigError, load
+    from sims.files import write_csv
+
+    parser = argparse.ArgumentParser(prog="python -m analysis.studies.convergence.variant")
+    parser.add_argument("--setup", choices=("A", "B"), required=True)
+    parser.add_argument("--experiment", choices=("sec5", "sec6"), default="sec5")
+    parser.add_argument("--case", required=True)
+    parser.add_argument("--substeps", type=int, required=True)
+    parser.add_argument("--seeds", type=int, default=8, help="seeds 0 … N − 1 (default 8)")
+    parser.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE")
+    parser.add_argument(
+        "--against",
+        type=int,
+        nargs="+",
+        metavar="K",
+        help="the committed steps to compare with (default: the variant's, and the finest)",
+    )
+    parser.add_argument("--results", default="results", help="the committed results root")
+    parser.add_argument("--out", required=True, help="the CSV file of the variant's rows")
+    args = parser.parse_args(argv)
+    if args.seeds < 2:
+        parser.error(f"--seeds {args.seeds}: a paired comparison needs 2 or more seeds")
+    root = Path(args.results)
+    friction = root / "identified" / f"{args.setup}.json"
+    if not friction.exists():
+        parser.error(f"{friction} is missing: make it with `uv run snakemake --cores all paper`")
+    try:
+        config = load(overrides=args.overrides)
+    except ConfigError as error:
+        parser.error(str(error))
+    study = config["convergence"]
+    cases = study["cases"] if args.experiment == "sec5" else study["sec6_cases"]
+    if args.case not in cases:
+        allowed = ", ".join(cases)
+        parser.error(f"--case {args.case!r}: choose one of {allowed} for {args.experiment}")
+    finest = max(study["substeps"])
+    against = args.against or [k for k in (args.substeps, finest) if k in study["substeps"]]
+    references = {
+        f"committed, {k} substeps": committed_rows(root, args.setup, args.experiment, args.case, k)
+        for k in dict.fromkeys(against)
+    }
+    empty = [label for label, rows in references.items() if rows.empty]
+    if empty:
+        parser.error(f"no committed batch to compare with under {root}: {', '.join(empty)}")
+    rows = batch_table(
+        config,
+        args.setup,
+        args.experiment,
+        args.case,
+        args.substeps,
+        str(friction),
+        lambda line: print(line, file=sys.stderr, flush=True),
+        range(args.seeds),
+    )
+    write_csv(rows, args.out, index=False)
+    tolerances = {
+        "peak_force_n": study["force_tolerance_n"],
+        "hold_travel_m": study["travel_tolerance_m"],
+        "hold_velocity_rms_m_per_s": study["velocity_tolerance_m_per_s"],
+    }
+    table = compare(rows, references, study["confidence"], tolerances)
+    table = table[table.statistic != "stopped"] if "stopped" in set(table.statistic) else table
+    with pd.option_context("display.width", 200, "display.max_rows", 500):
+        print(table.to_string(index=False, float_format="%.4g"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
