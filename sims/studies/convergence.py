@@ -29,6 +29,7 @@ __all__ = [
     "batch_ids",
     "batch_seeds",
     "check_convergence",
+    "finer_ids",
     "follow_up_ids",
     "parse_id",
 ]
@@ -51,7 +52,24 @@ def batch_ids(config: Mapping) -> list[str]:
                 for case in cases
                 for k in c["substeps"]
             ]
-    return out + follow_up_ids(config)
+    return out + follow_up_ids(config) + finer_ids(config)
+
+
+def finer_ids(config: Mapping) -> list[str]:
+    """The batches of ``convergence.finer``, ``convergence/<setup>/<experiment>/<case>/s<k>`` and
+    ``…/s<k>-n<N>``: a case whose statistics still move at the study's finest step run at a finer
+    one with seeds 0 … N − 1 (N = ``convergence.follow_up_seeds``), which becomes the case's
+    reference (a step compared with a reference that itself moves says nothing of either)."""
+    c = config["convergence"]
+    n = c.get("follow_up_seeds", c["seeds"])
+    out: list[str] = []
+    for entry in c.get("finer", []):
+        setup, experiment, case, k = entry.split("/")
+        out += [
+            f"convergence/{setup}/{experiment}/{case}/s{k}",
+            f"convergence/{setup}/{experiment}/{case}/s{k}-n{n}",
+        ]
+    return out
 
 
 def follow_up_ids(config: Mapping) -> list[str]:
@@ -123,6 +141,22 @@ def check_convergence(config: Mapping) -> None:
             f"convergence.follow_up_seeds = {n!r} is not allowed with follow_ups: it must exceed "
             f"convergence.seeds ({c['seeds']}), the follow-ups running the seeds between"
         )
+    finer = c.get("finer", [])
+    if finer and n <= c["seeds"]:
+        raise ConfigError(
+            f"convergence.follow_up_seeds = {n!r} is not allowed with finer: it must exceed "
+            f"convergence.seeds ({c['seeds']}), the finer steps running seeds 0 … "
+            "follow_up_seeds − 1"
+        )
+    for entry in finer:
+        _, experiment, case, k = entry.split("/")  # the schema checks the form
+        cases = c["cases"] if experiment == "sec5" else c["sec6_cases"]
+        if case not in cases or int(k) <= max(steps):
+            raise ConfigError(
+                f"convergence.finer: {entry!r} is not allowed: its case must be one of the "
+                f"study's {experiment} cases ({', '.join(cases)}) and its step finer than "
+                f"convergence.substeps' finest ({max(steps)})"
+            )
     for entry in follow_ups:
         _, experiment, case, k = entry.split("/")  # the schema checks the form
         cases = c["cases"] if experiment == "sec5" else c["sec6_cases"]

@@ -25,6 +25,7 @@ from sims.studies.convergence import (
     batch_ids,
     batch_seeds,
     check_convergence,
+    finer_ids,
     follow_up_ids,
     parse_id,
 )
@@ -151,7 +152,8 @@ def test_batches_cover_every_case_and_step_and_are_committed_outcomes(config):
     c = config["convergence"]
     ids = batch_ids(config)
     per_setup = len(c["substeps"]) * (1 + len(c["cases"]) + len(c["sec6_cases"]))
-    assert len(ids) == len(set(ids)) == 2 * per_setup + len(follow_up_ids(config))
+    extra = len(follow_up_ids(config)) + len(finer_ids(config))
+    assert len(ids) == len(set(ids)) == 2 * per_setup + extra
     assert parse_id("convergence/B/sec5/CD/s16") == ("B", "sec5", "CD", 16)
     assert parse_id("convergence/A/identify/s8") == ("A", "identify", None, 8)
     assert set(ids) <= set(study_ids(config))
@@ -177,6 +179,8 @@ def test_a_batch_config_changes_the_step_and_the_cycles_only(config):
         ("follow_ups", ["B/sec5/CD/32"], r"follow_ups: 'B/sec5/CD/32' is not allowed: .* but the"),
         ("follow_ups", ["A/sec5/alpha_H/4"], r"'A/sec5/alpha_H/4' is not allowed: its case must"),
         ("follow_up_seeds", 8, r"convergence.follow_up_seeds = 8 is not allowed with follow_ups"),
+        ("finer", ["A/sec6/alpha_H/32"], r"finer: 'A/sec6/alpha_H/32' is not allowed: .* finer"),
+        ("finer", ["B/sec5/alpha_N/64"], r"finer: 'B/sec5/alpha_N/64' is not allowed: its case"),
     ],
 )
 def test_bad_convergence_settings_are_refused_naming_the_key(config, key, value, message):
@@ -200,6 +204,33 @@ def test_a_follow_up_adds_seeds_at_its_step_and_the_finest(config):
     assert batch_seeds(cfg, "convergence/B/sec5/PD/s8") == range(8)
     assert parse_id("convergence/B/sec5/PD/s32-n32") == ("B", "sec5", "PD", 32)
     assert outcome_path("convergence/B/sec5/PD/s8-n32") == "convergence/B/sec5/PD/s8-n32.csv"
+
+
+def test_a_finer_step_runs_seeds_0_to_n_and_becomes_the_cases_reference(config):
+    """``finer``: the case at 64 substeps in two batches, seeds 0–7 and 8–31; in the table its
+    statistics are compared with 64, the other cases' with 32."""
+    cfg = copy.deepcopy(config)
+    cfg["convergence"] |= {"seeds": 8, "follow_up_seeds": 32, "finer": ["A/sec6/alpha_H/64"]}
+    check_convergence(cfg)
+    assert finer_ids(cfg) == [
+        "convergence/A/sec6/alpha_H/s64",
+        "convergence/A/sec6/alpha_H/s64-n32",
+    ]
+    assert [batch_seeds(cfg, i) for i in finer_ids(cfg)] == [range(8), range(8, 32)]
+    assert set(finer_ids(cfg)) <= set(batch_ids(cfg))
+    cfg["convergence"] |= {"follow_up_seeds": 8, "follow_ups": []}
+    with pytest.raises(ConfigError, match="follow_up_seeds = 8 is not allowed with finer"):
+        check_convergence(cfg)
+    rows = [
+        {"setup": "A", "experiment": "sec6", "case": case, "seed": seed, "substeps": k}
+        | {"statistic": "hold_travel_m", "value": 0.01 + 1e-4 * seed + 1e-3 * (k == 64)}
+        for case, steps in (("alpha_H", (4, 32, 64)), ("alpha_N", (4, 32)))
+        for k in steps
+        for seed in range(4)
+    ]
+    table = step_table(pd.DataFrame(rows), 0.95).set_index(["case", "substeps"])
+    assert table.loc[("alpha_H", 32), "finest"] == 64 and not table.loc[("alpha_H", 32), "agrees"]
+    assert table.loc[("alpha_N", 4), "finest"] == 32 and table.loc[("alpha_N", 4), "agrees"]
 
 
 def test_a_follow_ups_seeds_pair_with_the_finest_steps_in_the_table():

@@ -676,6 +676,16 @@ properties:
         uniqueItems: true
         items: {type: string, pattern: "^[AB]/(sec5|sec6)/[A-Za-z0-9_]+/[0-9]+$"}
         default: []
+      finer:
+        description: >
+          Cases whose statistics still move at the finest step of substeps, each
+          "<setup>/<experiment>/<case>/<substeps>" (e.g. "A/sec6/alpha_H/64"), a step finer than
+          substeps' finest: the case runs there with seeds 0 … follow_up_seeds − 1, and that step
+          is its reference in place of the finest.
+        type: array
+        uniqueItems: true
+        items: {type: string, pattern: "^[AB]/(sec5|sec6)/[A-Za-z0-9_]+/[0-9]+$"}
+        default: []
       sec5_cycles:
         description: Sec. 5 cycles of a study session.
         type: integer
