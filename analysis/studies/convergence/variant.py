@@ -65,12 +65,7 @@ def compare(
     return pd.concat(out, ignore_index=True)[columns]
 
 
-def main(argv: list[str] | None = None) -> int:
-    """Run the variant batch, write its rows (``--out``) and print its comparison."""
-    from analysis.studies.convergence.batch import batch_table
-    from sims.config import ConfigError, load
-    from sims.files import write_csv
-
+def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m analysis.studies.convergence.variant")
     parser.add_argument("--setup", choices=("A", "B"), required=True)
     parser.add_argument("--experiment", choices=("sec5", "sec6"), default="sec5")
@@ -87,6 +82,16 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--results", default="results", help="the committed results root")
     parser.add_argument("--out", required=True, help="the CSV file of the variant's rows")
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the variant batch, write its rows (``--out``) and print its comparison."""
+    from analysis.studies.convergence.batch import batch_table
+    from sims.config import load
+    from sims.files import write_csv
+
+    parser = _parser()
     args = parser.parse_args(argv)
     if args.seeds < 2:
         parser.error(f"--seeds {args.seeds}: a paired comparison needs 2 or more seeds")
@@ -96,7 +101,7 @@ def main(argv: list[str] | None = None) -> int:
         parser.error(f"{friction} is missing: make it with `uv run snakemake --cores all paper`")
     try:
         config = load(overrides=args.overrides)
-    except ConfigError as error:
+    except ValueError as error:  # sims.config.ConfigError: the message names the key
         parser.error(str(error))
     study = config["convergence"]
     cases = study["cases"] if args.experiment == "sec5" else study["sec6_cases"]
