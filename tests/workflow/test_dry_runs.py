@@ -34,14 +34,15 @@ def test_dry_run_of_the_convergence_study_is_consistent():
     (each setup's cases at each step, and its identification at each step), then the tables and
     the figure."""
     from sims.config import load
-    from sims.studies.convergence import batch_ids, follow_up_ids
+    from sims.studies.convergence import batch_ids, finer_ids, follow_up_ids
 
     counts = _job_counts("convergence", "--forceall", config=["regenerate=[convergence]"])
     ids = batch_ids(load())
-    follow_ups = follow_up_ids(load())
-    sessions = [i for i in ids if "/identify/" not in i and i not in follow_ups]
-    assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 5 * 8)
-    assert counts["convergence_follow_up"] == str(len(follow_ups)) == "20"
+    more = [i for i in follow_up_ids(load()) + finer_ids(load()) if "-n" in i]  # seeds past 0–7
+    sessions = [i for i in ids if "/identify/" not in i and i not in more]
+    finer = len(load()["convergence"]["finer"])  # each a first batch (seeds 0–7) and a "-n" one
+    assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 5 * 8 + finer)
+    assert counts["convergence_follow_up"] == str(len(more)) == str(26 + finer)
     assert counts["convergence_identify"] == str(2 * 5)
     assert counts["convergence_table"] == counts["convergence_figure"] == "1"
 

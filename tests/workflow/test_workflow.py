@@ -346,8 +346,11 @@ def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
 @workflow
 def test_the_convergence_study_compares_every_statistic_with_the_finest_step(smoke):
     table = pd.read_csv(smoke / "tables" / "convergence.csv")
-    # smoke: NC and C on Sec. 5, alpha_N on Sec. 6.2, at 2 and 4 substeps, on both setups
-    assert set(table["substeps"]) == {2, 4} and set(table["finest"]) == {4}
+    # smoke: NC and C on Sec. 5, alpha_N on Sec. 6.2, at 2 and 4 substeps, on both setups; A's NC
+    # at 8 too, its reference (convergence.finer)
+    finer = (table["setup"] == "A") & (table["case"] == "NC")
+    assert set(table.loc[~finer, "substeps"]) == {2, 4} and set(table.loc[~finer, "finest"]) == {4}
+    assert set(table.loc[finer, "substeps"]) == {2, 4, 8} and set(table.loc[finer, "finest"]) == {8}
     assert set(table["case"]) == {"NC", "C", "alpha_N"} and set(table["setup"]) == {"A", "B"}
     b_sec5 = table[(table["setup"] == "B") & (table["experiment"] == "sec5")]
     assert set(b_sec5["statistic"]) == {
@@ -359,7 +362,8 @@ def test_the_convergence_study_compares_every_statistic_with_the_finest_step(smo
     # the smoke config's follow-up: A's C over one seed more at both steps, the rest over 2
     follow_up = (table["setup"] == "A") & (table["case"] == "C")
     assert (table.loc[follow_up, "n_sessions"] == 3).all()
-    assert (table.loc[~follow_up, "n_sessions"] <= 2).all()
+    assert (table.loc[finer & (table["substeps"] == 8), "n_sessions"] == 3).all()
+    assert (table.loc[~follow_up & (table["substeps"] < 8), "n_sessions"] <= 2).all()
     steps = pd.read_csv(smoke / "tables" / "convergence_steps.csv")
     assert set(steps["setup"]) == {"A", "B"} and steps.groupby("setup")["chosen"].sum().le(1).all()
     identified = pd.read_csv(smoke / "tables" / "convergence_identified.csv")
