@@ -16,7 +16,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.studies.convergence.tables import session_means, step_table
+from analysis.studies.convergence.tables import session_means, step_table, study_tolerances
 from sims.config import load
 
 __all__ = ["main", "settings_table"]
@@ -59,11 +59,7 @@ def main(argv: list[str] | None = None) -> int:
             parser.error(f"{item!r}: give VALUE=FOLDER, VALUE an integer (e.g. 50=results)")
         rows[int(value)] = _rows(Path(folder), args.setup, args.substeps)
     study = load()["convergence"]  # the study's own criterion: confidence and tolerances
-    tolerances = {
-        "peak_force_n": study["force_tolerance_n"],
-        "hold_travel_m": study["travel_tolerance_m"],
-        "hold_velocity_rms_m_per_s": study["velocity_tolerance_m_per_s"],
-    }
+    tolerances = study_tolerances(study)
     table = settings_table(rows, study["confidence"], tolerances)
     columns = ["case", "statistic", "setting", "mean", "difference", "low", "high", "p_paired"]
     with pd.option_context("display.width", 200, "display.max_rows", 500):

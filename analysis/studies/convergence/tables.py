@@ -19,7 +19,14 @@ from scipy import stats
 
 from analysis.studies.convergence.batch import SESSION
 
-__all__ = ["SEC6_METRICS", "chosen_step", "identified_table", "session_means", "step_table"]
+__all__ = [
+    "SEC6_METRICS",
+    "chosen_step",
+    "identified_table",
+    "session_means",
+    "step_table",
+    "study_tolerances",
+]
 
 #: Sec. 6.2's per-movement metrics whose session means the study compares (analysis.hold), beside
 #: the share of movements that came to rest on the encoder.
@@ -111,6 +118,15 @@ def step_table(
                 )
             rows.append(row)
     return pd.DataFrame(rows)
+
+
+def study_tolerances(study: Mapping) -> dict[str, float]:
+    """The tolerances of the ``convergence`` section by statistic (:func:`step_table`'s)."""
+    return {
+        "peak_force_n": study["force_tolerance_n"],
+        "hold_travel_m": study["travel_tolerance_m"],
+        "hold_velocity_rms_m_per_s": study["velocity_tolerance_m_per_s"],
+    }
 
 
 def chosen_step(table: pd.DataFrame) -> pd.DataFrame:

@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from analysis.studies.convergence.tables import session_means, step_table
+from analysis.studies.convergence.tables import session_means, step_table, study_tolerances
 
 __all__ = ["committed_rows", "compare", "main"]
 
@@ -128,11 +128,7 @@ def main(argv: list[str] | None = None) -> int:
         range(args.seeds),
     )
     write_csv(rows, args.out, index=False)
-    tolerances = {
-        "peak_force_n": study["force_tolerance_n"],
-        "hold_travel_m": study["travel_tolerance_m"],
-        "hold_velocity_rms_m_per_s": study["velocity_tolerance_m_per_s"],
-    }
+    tolerances = study_tolerances(study)
     table = compare(rows, references, study["confidence"], tolerances)
     table = table[table.statistic != "stopped"] if "stopped" in set(table.statistic) else table
     with pd.option_context("display.width", 200, "display.max_rows", 500):
