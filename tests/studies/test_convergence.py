@@ -317,6 +317,18 @@ def test_a_variant_is_compared_with_each_reference_over_the_seeds_both_have():
     assert (table["n_sessions"] == 3).all()
 
 
+def test_a_variant_with_more_seeds_than_its_reference_is_paired_over_the_reference_s():
+    """A 32-seed variant against an 8-seed batch is one over 8 seeds: here seeds 0–3 against 0–2,
+    the variant's seed 3 (100 N) out of its mean and its count."""
+    from analysis.studies.convergence.variant import compare
+
+    variant = _batch_rows([2.0, 3.0, 4.0, 100.0], seeds=(0, 1, 2, 3))
+    same = _batch_rows([1.0, 2.0, 3.0])
+    table = compare(variant, {"same": same}, 0.95)
+    row = table[table.statistic == "peak_force_n -y"].iloc[0]
+    assert row["mean"] == 3.0 and row["n_sessions"] == 3 and row["difference"] == 1.0
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [

@@ -47,15 +47,17 @@ def compare(
 ) -> pd.DataFrame:
     """Per statistic, the variant's session means against each reference's (``references``:
     label → batch rows), paired over the seeds both have: one row a statistic and reference, with
-    ``reference``, the variant's ``mean``, the reference's ``reference_mean``, the ``difference``
-    (variant − reference) with its interval (``low``, ``high``), ``p_paired`` and ``agrees`` as
+    ``reference``, the paired seeds' count ``n_sessions``, the variant's ``mean`` over them, the
+    reference's ``reference_mean``, the ``difference`` (variant − reference) with its interval
+    (``low``, ``high``), ``p_paired`` and ``agrees`` as
     :func:`~analysis.studies.convergence.tables.step_table` gives them."""
     mine = session_means(variant)
     out = []
     for label, rows in references.items():
         theirs = session_means(rows)
         theirs = theirs[theirs.seed.isin(mine.seed)]
-        both = pd.concat([mine.assign(substeps=0), theirs.assign(substeps=1)], ignore_index=True)
+        paired = mine[mine.seed.isin(theirs.seed)]  # so that n_sessions and mean are the pair's
+        both = pd.concat([paired.assign(substeps=0), theirs.assign(substeps=1)], ignore_index=True)
         table = step_table(both, confidence, tolerances)
         ref = table[table.substeps == 1].set_index("statistic")["mean"]
         mine_row = table[table.substeps == 0]
