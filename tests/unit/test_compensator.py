@@ -316,3 +316,46 @@ def test_saw_changes_only_the_dither(counts, alpha, rd):
 def test_saw_refuses_a_period_the_time_step_cannot_represent(omega):
     with pytest.raises(ValueError, match=r"Omega_d = .* not allowed"):
         make_saw(omega=omega)
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.integers(-20_000, 20_000),
+    st.floats(1.0, 100.0),
+    st.floats(1.0, 100.0),
+    st.sampled_from([1.0, -1.0]),
+)
+def test_a_saturated_model_on_an_unmoved_encoder_stays_kinetic_at_alpha_zero(
+    counts, fp, fn, direction
+):
+    # (22b) at α = 0 with p_k = p_{k-1} gives f_m* = K(p_k - q_{k-1}) = f_{m,k-1} exactly, so a
+    # model saturated at F_p (or -F_n) stays there: kinetic, (22e) false, no dither (22h).
+    # Evaluated as written, the rounding of K(p - q) put it inside (-F_n, F_p) for some F and p
+    # and switched the dither on (A's case CD, docs/model.md "Setup A's case CD").
+    resolution = 5e-6  # m a count, Setup A's encoder
+    comp = make(fp=fp, fn=fn, alpha=0.0, rd=1.0)
+    p0 = counts * resolution
+    comp.reset([p0])
+    p1 = p0 + direction * resolution * math.ceil(2 * max(fp, fn) / (K * resolution))
+    comp.step([p1], 0.0)  # a jump past the Coulomb level: saturated
+    bound = fp if direction > 0 else -fn
+    assert comp.f_m[0] == bound and not comp.static[0]
+    for k in range(1, 20):
+        comp.step([p1], k * T)
+        assert comp.f_m[0] == bound and not comp.static[0] and comp.f_d[0] == 0.0
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(-20_000, 20_000), st.integers(-4, 4).filter(bool))
+def test_an_unmoved_encoder_leaves_a_static_model_exactly_where_it_was_at_alpha_zero(counts, moved):
+    # the same reading of (22b) inside the static band: f_m and q do not move by a rounding
+    resolution = 5e-6  # m a count
+    comp = make(alpha=0.0, rd=1.0)
+    comp.reset([counts * resolution])
+    p1 = (counts + moved) * resolution  # up to 4 counts: |f_m| ≤ 24 N, inside (-F_n, F_p)
+    comp.step([p1], 0.0)
+    fm, q = comp.f_m[0], comp.q[0]
+    assert comp.static[0]
+    for k in range(1, 20):
+        comp.step([p1], k * T)
+        assert comp.f_m[0] == fm and comp.q[0] == q and comp.static[0]
