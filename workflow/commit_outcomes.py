@@ -4,8 +4,9 @@
 while process PID lives (and once more after), each study outcome under the results root
 whose provenance record is the one the code and config at hand give
 (:func:`workflow.code_sets.stale_records`), with its record and platform files, and commits
-them. A record is written after its outcome (:func:`sims.studies.provenance.write_record`), so
-a current one marks a complete outcome; nothing else under ``results/`` is staged (the tables
+them, and removes their lines from ``stale.txt`` (:func:`sims.studies.unlist_stale`). A record
+is written after its outcome (:func:`sims.studies.provenance.write_record`), so a current one
+marks a complete outcome; nothing else under ``results/`` is staged (the tables
 and figures come from all outcomes once the run ends). So a regeneration longer than a session
 keeps what it finished: Snakemake, run again, makes only what is still stale.
 """
@@ -20,7 +21,7 @@ from collections import Counter
 from pathlib import Path
 
 from sims.config import load
-from sims.studies import outcome_path, study_ids
+from sims.studies import STALE_FILE, outcome_path, study_ids, unlist_stale
 from workflow.code_sets import stale_records
 
 
@@ -48,10 +49,13 @@ def commit_round(root: Path) -> list[str]:
     """Stage the current outcomes' files and commit those that changed; return their ids."""
     files = current_files(root)
     paths = [str(p) for ps in files.values() for p in ps]
+    unlisted = unlist_stale(root, files)  # made again: no longer made under an earlier model
+    if unlisted:
+        paths.append(str(root / STALE_FILE))
     for start in range(0, len(paths), 200):
         _git("add", "--", *paths[start : start + 200])
     staged = set(_git("diff", "--cached", "--name-only").split())
-    changed = [i for i, ps in files.items() if any(str(p) in staged for p in ps)]
+    changed = [i for i, ps in files.items() if any(str(p) in staged for p in ps) or i in unlisted]
     if changed:
         by_study = Counter(i.partition("/")[0] for i in changed)
         summary = ", ".join(f"{study} {n}" for study, n in sorted(by_study.items()))

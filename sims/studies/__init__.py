@@ -37,8 +37,9 @@ from __future__ import annotations
 
 import functools
 import json
+import os
 import re
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 
 from sims.errors import UserError
 from sims.studies.engines import alias, engine_config, engine_ids
@@ -68,6 +69,7 @@ __all__ = [
     "sample",
     "stale_outcomes",
     "study_ids",
+    "unlist_stale",
 ]
 
 #: The studies whose configurations run through the paper's rules.
@@ -300,6 +302,29 @@ def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
             )
         out[config_id] = reason
     return out
+
+
+def unlist_stale(root: str | os.PathLike, ids: Iterable[str]) -> list[str]:
+    """Remove the lines of ``ids`` from :data:`STALE_FILE` under ``root`` (an outcome made again,
+    its record current) and return the ids removed; the other lines, comments included, stay."""
+    from pathlib import Path
+
+    from sims.files import write_text
+
+    path = Path(root) / STALE_FILE
+    if not path.is_file():
+        return []
+    ids = set(ids)
+    kept, removed = [], []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        config_id = line.partition("#")[0].strip()
+        if config_id in ids:
+            removed.append(config_id)
+        else:
+            kept.append(line)
+    if removed:
+        write_text(path, "".join(f"{line}\n" for line in kept))
+    return removed
 
 
 def study_ids(config: Mapping) -> list[str]:

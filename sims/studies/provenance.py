@@ -9,9 +9,12 @@ study's code set (the package modules and workflow scripts its jobs ran, as
 (:func:`inputs`). An outcome is **current** when its record matches the code and config at hand
 (:func:`current`); the workflow then reads it as a source instead of making it again, so that the
 default target regenerates the paper-style run and every table made from the outcomes, and no
-study session whose result is already committed. An outcome whose record differs (the code or
-config changed), is missing, is listed in ``stale.txt`` or is asked for with the config key
-``regenerate`` (:func:`requested`) is made again by its rules, which write its record anew.
+study session whose result is already committed. An outcome listed in ``stale.txt`` (made under
+an earlier model while a regeneration longer than a session is under way) is read as committed
+too, so that a first run stays minutes, and is named as stale at the run's start. An outcome whose
+record differs (the code or config changed) and is not listed, is missing, or is asked for with
+the config key ``regenerate`` (:func:`requested`; ``stale`` asks for the listed ones) is made again
+by its rules, which write its record anew.
 
 The digests are of inputs, as Snakemake's own rerun triggers are; what a study's code set holds
 is the workflow's (``workflow/code_sets.py``, ``STUDY_CODE``).
@@ -123,9 +126,10 @@ def current(path: str | Path, expected: str) -> bool:
     return Path(path).is_file() and read_record(path) == expected
 
 
-def requested(value: object, ids: Iterable[str]) -> set[str]:
+def requested(value: object, ids: Iterable[str], stale: Iterable[str] = ()) -> set[str]:
     """The ids of ``ids`` that the config key ``regenerate`` asks to make again: a list whose
-    items are ``all``, a study's name (:data:`STUDY_NAMES`) or one of the ids.
+    items are ``all``, a study's name (:data:`STUDY_NAMES`), ``stale`` (the ids of ``stale``, the
+    results root's ``stale.txt``) or one of the ids.
 
     Raises
     ------
@@ -138,13 +142,15 @@ def requested(value: object, ids: Iterable[str]) -> set[str]:
     items = [value] if isinstance(value, str) else value
     if not isinstance(items, list):
         raise ConfigError(
-            f"regenerate: {value!r} is not a list; allowed: a list of 'all', a study's name "
-            f"({', '.join(STUDY_NAMES)}) or a configuration's id (e.g. panel/m07)"
+            f"regenerate: {value!r} is not a list; allowed: a list of 'all', 'stale', a study's "
+            f"name ({', '.join(STUDY_NAMES)}) or a configuration's id (e.g. panel/m07)"
         )
     out: set[str] = set()
     for item in items:
         if item == "all":
             out.update(ids)
+        elif item == "stale":
+            out.update(i for i in stale if i in ids)
         elif item in STUDY_NAMES:
             out.update(i for i in ids if i.partition("/")[0] == item)
         elif item in ids:
@@ -152,8 +158,8 @@ def requested(value: object, ids: Iterable[str]) -> set[str]:
         else:
             example = ids[0] if ids else "panel/m07"
             raise ConfigError(
-                f"regenerate: {item!r} is neither 'all', a study ({', '.join(STUDY_NAMES)}) nor "
-                f"a configuration of this config (e.g. {example})"
+                f"regenerate: {item!r} is neither 'all', 'stale', a study "
+                f"({', '.join(STUDY_NAMES)}) nor a configuration of this config (e.g. {example})"
             )
     return out
 

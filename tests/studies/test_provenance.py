@@ -97,3 +97,8 @@ def test_an_outcome_without_its_record_is_named_stale(tmp_path):
     expected = records(config, configurations(config))["panel/m05"]
     (tmp_path / "panel" / "m05" / "outcome.json.provenance").write_text(expected)
     assert stale_records(config, ["panel/m05"], tmp_path) == []
+
+
+def test_regenerate_stale_asks_for_the_listed_ids_only():
+    assert requested(["stale"], IDS, stale=[IDS[0]]) == {IDS[0]}
+    assert requested(["stale"], IDS) == set()

@@ -51,3 +51,14 @@ def test_a_second_round_with_nothing_new_commits_nothing(repo):
     head = _git("rev-parse", "HEAD")
     assert commit_round(Path("results")) == []
     assert _git("rev-parse", "HEAD") == head
+
+
+def test_a_round_removes_a_made_again_outcome_from_the_stale_list(repo):
+    Path("results/stale.txt").write_text(
+        f"# made under an earlier model\n{CURRENT}  # before the fix\n{STALE}  # still old\n"
+    )
+    assert commit_round(Path("results")) == [CURRENT]
+    kept = Path("results/stale.txt").read_text()
+    assert kept == f"# made under an earlier model\n{STALE}  # still old\n"
+    committed = set(_git("show", "--name-only", "--format=", "HEAD").split())
+    assert "results/stale.txt" in committed

@@ -143,6 +143,43 @@ def test_the_default_target_reads_the_current_committed_outcomes():
 
 
 @pytest.mark.workflow
+def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
+    """An outcome listed in results/stale.txt is read as committed by the default target, its
+    record not the code's (a first run stays minutes), and made again by
+    ``regenerate=[stale]``, with nothing else."""
+    from collections import Counter
+
+    from sims.config import load
+    from sims.studies import stale_outcomes
+
+    env = copy_project(tmp_path)
+    tracked = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard", "results"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    for name in tracked:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / name, tmp_path / name)
+    extra = "convergence/A/sec5/NC/s2"
+    stale_list = tmp_path / "results" / "stale.txt"
+    stale_list.write_text(stale_list.read_text() + f"{extra}  # a test\n")
+    (tmp_path / "results" / f"{extra}.csv.provenance").write_text("{}\n")  # not the code's
+    listed = Counter(i.partition("/")[0] for i in stale_outcomes(load(), str(tmp_path / "results")))
+    targets = (*EVERY_TARGET, "--forceall")
+    read = _job_counts(*targets, cwd=tmp_path, env=env)
+    assert "simulate_study" not in read and read["panel_outcome"] == "1"
+    assert "convergence_batch" not in read and "guidelines_batch" not in read
+    made = _job_counts(*targets, config=["regenerate=[stale]"], cwd=tmp_path, env=env)
+    assert int(made["panel_outcome"]) == 1 + listed["panel"]  # member 0's and the listed
+    batches = int(made["convergence_batch"]) + int(made.get("convergence_follow_up", 0))
+    assert batches == listed["convergence"]
+    assert int(made.get("guidelines_batch", 0)) == listed["guidelines"]
+
+
+@pytest.mark.workflow
 def test_an_edit_of_the_panels_config_regenerates_the_panel_alone(tmp_path):
     """Another seed of the panel's draw changes every member's configuration: the members and
     the guidelines' batches on them are made again, no realism variant, engines configuration

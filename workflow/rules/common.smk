@@ -88,18 +88,26 @@ def code(name):
 
 #: The provenance record each study outcome is made with, by id.
 RECORDS = records(config, CONFIGS)
-#: The ids that the config key regenerate asks to make again, and those listed stale.
-REGENERATE = provenance.requested(config.get("regenerate", []), RECORDS)
+#: The ids listed stale (made under an earlier model, results/stale.txt), and those that the
+#: config key regenerate asks to make again ('stale' asks for the listed ones).
 STALE = set(stale_outcomes(config, RESULTS))
-#: The study outcomes taken as committed: current (their record is the one above), not listed
-#: stale, not asked for. No rule makes them in this run: Snakemake reads them as sources.
+REGENERATE = provenance.requested(config.get("regenerate", []), RECORDS, STALE)
+#: The study outcomes taken as committed: current (their record is the one above) or listed
+#: stale, and not asked for. No rule makes them in this run: Snakemake reads them as sources. A
+#: listed one is read as it is, so that a first run stays minutes while a regeneration longer
+#: than a session is under way; the run says how many it reads so.
 TAKEN = {
     i
     for i, expected in RECORDS.items()
     if i not in REGENERATE
-    and i not in STALE
-    and provenance.current(f"{RESULTS}/{outcome_path(i)}", expected)
+    and (i in STALE or provenance.current(f"{RESULTS}/{outcome_path(i)}", expected))
 }
+if TAKEN & STALE:
+    print(
+        f"{len(TAKEN & STALE)} study outcomes are read as committed though made under an earlier "
+        f"model (listed in {RESULTS}/stale.txt); --config 'regenerate=[stale]' makes them again",
+        file=sys.stderr,
+    )
 
 
 def not_taken(pattern, prefix, after, lead=""):
