@@ -362,3 +362,19 @@ def test_a_variant_needs_the_identification_and_a_committed_batch(tmp_path, caps
     with pytest.raises(SystemExit):
         main([*argv, "--results", str(tmp_path)])
     assert "no committed batch to compare with" in capsys.readouterr().err
+
+
+def test_a_variant_shifts_one_identified_level_and_refuses_a_bad_shift(tmp_path):
+    import json
+
+    from analysis.studies.convergence.variant import shifted_friction
+
+    source = tmp_path / "A.json"
+    source.write_text(json.dumps({"joints": [{"F_p": 34.5, "F_n": 25.5}]}))
+    assert shifted_friction(source, [], tmp_path / "out.json") == source
+    out = shifted_friction(source, ["F_n=-1e-4", "F_p[0]=0.5"], tmp_path / "out.json")
+    joint = json.loads(out.read_text())["joints"][0]
+    assert joint == {"F_p": 35.0, "F_n": 25.5 - 1e-4}
+    for bad in ("F_q=1", "F_n[1]=1", "F_n=nan", "F_n=x"):
+        with pytest.raises(ValueError, match="allowed is F_p or F_n"):
+            shifted_friction(source, [bad], tmp_path / "out.json")

@@ -11,12 +11,17 @@ converged?). With no override it remakes the committed rows. Usage::
     uv run python -m analysis.studies.convergence.variant --setup B --case CD --substeps 4 \\
         --seeds 32 --set setup_b.plant.solver_inner_iterations=100 --out /tmp/B-CD-s4-it100.csv
 
+``--shift F_n=-1e-4`` runs it with an identified level moved (by 0.1 mN here).
+
 Not part of the workflow: a variant is a measurement for the docs, not a result.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import math
+import re
 import sys
 from collections.abc import Mapping
 from pathlib import Path
@@ -24,8 +29,9 @@ from pathlib import Path
 import pandas as pd
 
 from analysis.studies.convergence.tables import session_means, step_table, study_tolerances
+from sims.files import write_text
 
-__all__ = ["committed_rows", "compare", "main"]
+__all__ = ["committed_rows", "compare", "main", "shifted_friction"]
 
 
 def committed_rows(
@@ -82,9 +88,50 @@ def _parser() -> argparse.ArgumentParser:
         metavar="K",
         help="the committed steps to compare with (default: the variant's, and the finest)",
     )
+    parser.add_argument(
+        "--shift",
+        action="append",
+        default=[],
+        metavar="LEVEL[J]=DELTA",
+        help="add DELTA to joint J's identified F_p or F_n (N or N m; J 0 if omitted), e.g. "
+        'F_n=-1e-4: how much the identified levels select (docs/model.md, "Setup A\'s case CD")',
+    )
     parser.add_argument("--results", default="results", help="the committed results root")
     parser.add_argument("--out", required=True, help="the CSV file of the variant's rows")
     return parser
+
+
+_SHIFT = re.compile(r"(F_p|F_n)(?:\[(\d+)\])?=(.+)")
+
+
+def shifted_friction(path: Path, shifts: list[str], out: Path) -> Path:
+    """The identification ``path`` with each shift (``LEVEL[J]=DELTA``) added, written to
+    ``out``; ``path`` itself without shifts.
+
+    Raises
+    ------
+    ValueError
+        Naming the shift and what is allowed.
+    """
+    if not shifts:
+        return path
+    identified = json.loads(path.read_text(encoding="utf-8"))
+    joints = identified["joints"]
+    for shift in shifts:
+        match = _SHIFT.fullmatch(shift)
+        try:
+            delta = float(match.group(3)) if match else math.nan
+        except ValueError:
+            delta = math.nan
+        joint = int(match.group(2) or 0) if match else 0
+        if not match or not math.isfinite(delta) or joint >= len(joints):
+            raise ValueError(
+                f"--shift {shift!r}: allowed is F_p or F_n, an optional joint [0 … "
+                f"{len(joints) - 1}] and a finite number of N (or N m), e.g. F_n=-1e-4"
+            )
+        joints[joint][match.group(1)] += delta
+    write_text(out, json.dumps(identified, indent=2) + "\n")
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -101,6 +148,10 @@ def main(argv: list[str] | None = None) -> int:
     friction = root / "identified" / f"{args.setup}.json"
     if not friction.exists():
         parser.error(f"{friction} is missing: make it with `uv run snakemake --cores all paper`")
+    try:
+        friction = shifted_friction(friction, args.shift, Path(f"{args.out}.friction.json"))
+    except ValueError as error:
+        parser.error(str(error))
     try:
         config = load(overrides=args.overrides)
     except ValueError as error:  # sims.config.ConfigError: the message names the key
