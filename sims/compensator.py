@@ -170,8 +170,10 @@ class AlgFC:
     def reset(self, p0: Sequence[float]) -> None:
         """Start with no elastic displacement: q = p0."""
         self.q = [float(x) for x in p0]
-        self._p = list(self.q)  # the previous encoder reading
         n = self.n_joints
+        # at α = 0: the encoder reading at which q was last set, and f_m there (0 at the start)
+        self._anchor_p = list(self.q)
+        self._anchor_f = [0.0] * n
         self.f_m = [0.0] * n
         self.f_d = [0.0] * n
         self.f_phi = [0.0] * n
@@ -193,7 +195,8 @@ class AlgFC:
         sin_wt = math.sin(self._omega * t)
         # the state and the constants as locals (this runs every tick for every joint)
         q, f_m, f_d, f_phi, static_ = self.q, self.f_m, self.f_d, self.f_phi, self.static
-        ks, fps, fns, phis, p_prev = self._k, self._fp, self._fn, self._phi, self._p
+        ks, fps, fns, phis = self._k, self._fp, self._fn, self._phi
+        anchor_p, anchor_f = self._anchor_p, self._anchor_f
         amps, offs, isfinite = self._dither_amp, self._dither_off, math.isfinite
         out = []
         for i in range(self.n_joints):
@@ -204,20 +207,28 @@ class AlgFC:
                 )
             k = ks[i]
             q_prev = q[i]
-            if alpha[i] == 0.0 and pk == p_prev[i]:
-                # (22b) at α = 0 on an unmoved encoder: f_m* = K(p_k - q_{k-1}) = f_{m,k-1}
-                # exactly. Evaluated, its rounding can move a saturated f_m inside (-F_n, F_p)
-                # and switch (22e) and the dither on (docs/model.md, "Setup A's case CD").
-                fm, qk, static = f_m[i], q_prev, static_[i]
-            else:
+            fp, fn = fps[i], fns[i]
+            if alpha[i] != 0.0:
                 fm_star = k * (pk - q_prev) / (1.0 + T * alpha[i])  # (22b)
-                fp, fn = fps[i], fns[i]
                 # (22c)-(22d): f_m = K(p_k - q_k) equals the gsat value exactly; it is taken from
                 # gsat rather than recomputed from q_k so that rounding cannot move it off ±F.
                 fm = fp if fm_star > fp else -fn if fm_star < -fn else fm_star  # gsat(-fn, ·, fp)
                 qk = pk - fm / k
-                static = -fn < fm < fp  # (22e), as in the reading notes
-            p_prev[i] = pk
+                anchor_p[i], anchor_f[i] = pk, fm  # q set at this reading (algFC2's α varies)
+            elif pk == anchor_p[i]:
+                # α = 0: (22d) moves q only where f_m saturates, so at the reading where q was
+                # last set f_m* is that f_m exactly; evaluated, K(p - q) rounds either side of
+                # ±F and switches (22e) and the dither (docs/model.md, "Setup A's case CD")
+                fm, qk = anchor_f[i], q_prev
+            else:
+                fm_star = k * (pk - q_prev)  # (22b) at α = 0
+                if fm_star > fp or fm_star < -fn:  # (22c)-(22d): q set anew, at this reading
+                    fm = fp if fm_star > fp else -fn
+                    qk = pk - fm / k
+                    anchor_p[i], anchor_f[i] = pk, fm
+                else:
+                    fm, qk = fm_star, q_prev  # (22d) in the static state: q_k = q_{k-1}
+            static = -fn < fm < fp  # (22e), as in the reading notes
             fd = amps[i] * sin_wt + offs[i] if static else 0.0  # (22f/h)
             fphi = phis[i]((qk - q_prev) / T)  # the Φ term of (22j)
             q[i] = qk

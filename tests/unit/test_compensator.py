@@ -359,3 +359,27 @@ def test_an_unmoved_encoder_leaves_a_static_model_exactly_where_it_was_at_alpha_
     for k in range(1, 20):
         comp.step([p1], k * T)
         assert comp.f_m[0] == fm and comp.q[0] == q and comp.static[0]
+
+
+@settings(max_examples=200, deadline=None)
+@given(
+    st.integers(-20_000, 20_000),
+    st.floats(10.0, 100.0),
+    st.floats(10.0, 100.0),
+    st.integers(1, 3),
+)
+def test_a_return_to_the_reading_of_saturation_is_the_bound_exactly_at_alpha_zero(
+    counts, fp, fn, excursion
+):
+    # at α = 0, q moves only when f_m saturates (22d), so back at the reading where it last
+    # saturated f_m* = K(p - q) is that bound exactly: kinetic, no dither, whatever the path
+    resolution = 5e-6  # m a count
+    comp = make(fp=fp, fn=fn, alpha=0.0, rd=1.0)
+    comp.reset([counts * resolution])
+    jump = math.ceil(2 * fp / (K * resolution))
+    p_sat = (counts + jump) * resolution
+    comp.step([p_sat], 0.0)  # saturated at F_p
+    for k, back in enumerate([*range(1, excursion + 1), *range(excursion - 1, -1, -1)], 1):
+        comp.step([(counts + jump - back) * resolution], k * T)  # F_p - K·back·count: static
+        assert comp.static[0] == (back != 0)
+    assert comp.f_m[0] == fp and comp.f_d[0] == 0.0
