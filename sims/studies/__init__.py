@@ -37,15 +37,14 @@ from __future__ import annotations
 
 import functools
 import json
-import os
 import re
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 
 from sims.errors import UserError
 from sims.studies.engines import alias, engine_config, engine_ids
 from sims.studies.engines import id_pattern as engine_id_pattern
 from sims.studies.panel import draw_members, member_config
-from sims.studies.provenance import requested
+from sims.studies.provenance import STALE_FILE, requested, unlist_stale
 from sims.studies.realism import VARIANTS, variant_config
 
 __all__ = [
@@ -269,13 +268,6 @@ def check_outcomes(config: Mapping) -> None:
             check_csv(path)
 
 
-#: The committed outcomes known to be made under an earlier model than the committed code's, one
-#: id a line with the reason after ``#`` (beside the results root): listed while a regeneration
-#: that outlasts a session is under way, so that CI does not hold them to today's code and the
-#: tables made from them say which they are.
-STALE_FILE = "stale.txt"
-
-
 def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
     """{id: reason} of :data:`STALE_FILE` under the results root (empty without one); an id
     whose committed outcome is not there is an error naming the line (the ids are the outcomes'
@@ -302,29 +294,6 @@ def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
             )
         out[config_id] = reason
     return out
-
-
-def unlist_stale(root: str | os.PathLike, ids: Iterable[str]) -> list[str]:
-    """Remove the lines of ``ids`` from :data:`STALE_FILE` under ``root`` (an outcome made again,
-    its record current) and return the ids removed; the other lines, comments included, stay."""
-    from pathlib import Path
-
-    from sims.files import write_text
-
-    path = Path(root) / STALE_FILE
-    if not path.is_file():
-        return []
-    ids = set(ids)
-    kept, removed = [], []
-    for line in path.read_text(encoding="utf-8").splitlines():
-        config_id = line.partition("#")[0].strip()
-        if config_id in ids:
-            removed.append(config_id)
-        else:
-            kept.append(line)
-    if removed:
-        write_text(path, "".join(f"{line}\n" for line in kept))
-    return removed
 
 
 def study_ids(config: Mapping) -> list[str]:

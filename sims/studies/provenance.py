@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from collections.abc import Iterable, Mapping
 from pathlib import Path
 
@@ -33,6 +34,7 @@ from sims.files import write_text
 __all__ = [
     "NOT_A_RUN",
     "RECORD_SUFFIX",
+    "STALE_FILE",
     "STUDY_NAMES",
     "current",
     "inputs",
@@ -40,6 +42,7 @@ __all__ = [
     "record",
     "requested",
     "sha256_of",
+    "unlist_stale",
     "write_record",
 ]
 
@@ -164,12 +167,43 @@ def requested(value: object, ids: Iterable[str], stale: Iterable[str] = ()) -> s
     return out
 
 
+#: The committed outcomes known to be made under an earlier model than the committed code's, one
+#: id a line with the reason after ``#`` (beside the results root): listed while a regeneration
+#: that outlasts a session is under way, so that CI does not hold them to today's code and the
+#: tables made from them say which they are.
+STALE_FILE = "stale.txt"
+
+
+def unlist_stale(root: str | os.PathLike, ids: Iterable[str]) -> list[str]:
+    """Remove the lines of ``ids`` from :data:`STALE_FILE` under ``root`` (an outcome made again,
+    its record current) and return the ids removed; the other lines, comments included, stay."""
+    path = Path(root) / STALE_FILE
+    if not path.is_file():
+        return []
+    ids = set(ids)
+    kept, removed = [], []
+    for line in path.read_text(encoding="utf-8").splitlines():
+        config_id = line.partition("#")[0].strip()
+        if config_id in ids:
+            removed.append(config_id)
+        else:
+            kept.append(line)
+    if removed:
+        write_text(path, "".join(f"{line}\n" for line in kept))
+    return removed
+
+
 def summary(
-    taken: Mapping[str, str], made: Iterable[str], files: Mapping[str, int], root: str
+    taken: Mapping[str, str],
+    made: Iterable[str],
+    files: Mapping[str, int],
+    root: str,
+    stale: Iterable[str] = (),
 ) -> list[str]:
     """The lines a run ends with: which study outcomes it read as committed (``taken``: id → the
-    commit that last changed it, "" if unknown), which it made (``made``), and how many other
-    files it wrote, by folder below ``root`` (``files``)."""
+    commit that last changed it, "" if unknown; those of ``stale`` named apart, as made under an
+    earlier model), which it made (``made``), and how many other files it wrote, by folder below
+    ``root`` (``files``)."""
 
     def by_study(ids: Iterable[str]) -> str:
         counts: dict[str, int] = {}
@@ -181,14 +215,22 @@ def summary(
     for c in taken.values():
         commits[c or "unknown"] = commits.get(c or "unknown", 0) + 1
     made = sorted(made)
+    listed = sorted(set(stale) & set(taken))
+    current = [i for i in taken if i not in set(listed)]
     lines = [
         f"made by this run: {sum(files.values())} files under {root}/ ("
         + (", ".join(f"{k} {v}" for k, v in sorted(files.items())) or "none")
         + f"); study outcomes: {len(made)} ({by_study(made)})",
         f"current, so not made again (read as committed where a target needs them; their "
-        f"provenance records are the code and config at hand): {len(taken)} study outcomes "
-        f"({by_study(taken)})",
+        f"provenance records are the code and config at hand): {len(current)} study outcomes "
+        f"({by_study(current)})",
     ]
+    if listed:
+        lines.append(
+            f"made under an earlier model and read as they are (listed in {root}/stale.txt; "
+            f"--config 'regenerate=[stale]' makes them again): {len(listed)} study outcomes "
+            f"({by_study(listed)})"
+        )
     if commits:
         ranked = sorted(commits.items(), key=lambda kv: (-kv[1], kv[0]))
         lines.append("  last changed in commits: " + ", ".join(f"{c} ({n})" for c, n in ranked))

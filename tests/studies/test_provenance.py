@@ -102,3 +102,13 @@ def test_an_outcome_without_its_record_is_named_stale(tmp_path):
 def test_regenerate_stale_asks_for_the_listed_ids_only():
     assert requested(["stale"], IDS, stale=[IDS[0]]) == {IDS[0]}
     assert requested(["stale"], IDS) == set()
+
+
+def test_a_runs_summary_names_the_outcomes_read_though_listed_stale():
+    from sims.studies.provenance import summary
+
+    taken = {"panel/m01": "abc1234", "panel/m02": "abc1234", "realism/stiction": ""}
+    lines = summary(taken, [], {}, "results", stale=["panel/m02", "realism/stiction"])
+    assert "the code and config at hand): 1 study outcomes (panel 1)" in lines[1]
+    assert lines[2].startswith("made under an earlier model and read as they are")
+    assert "2 study outcomes (panel 1, realism 1)" in lines[2]

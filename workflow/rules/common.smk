@@ -287,7 +287,7 @@ def report_provenance():
                 top = os.path.relpath(path, RESULTS).split(os.sep)[0]
                 top = top if os.path.isdir(os.path.join(RESULTS, top)) else "top level"
                 files[top] = files.get(top, 0) + 1
-    lines = provenance.summary(taken, made, files, RESULTS)
+    lines = provenance.summary(taken, made, files, RESULTS, STALE)
     with open(f"{RESULTS}/last_run.txt", "w", encoding="utf-8") as f:
         f.write("\n".join(lines) + "\n")
     print("\n".join(lines), file=sys.stderr)
