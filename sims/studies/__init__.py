@@ -270,8 +270,9 @@ def check_outcomes(config: Mapping) -> None:
 
 def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
     """{id: reason} of :data:`STALE_FILE` under the results root (empty without one); an id
-    whose committed outcome is not there is an error naming the line (the ids are the outcomes'
-    paths, not the current config's: ``--config seeds=[1]`` changes the engines study's ids)."""
+    whose committed outcome is not there (neither it nor its record, which stays while it is
+    made again) is an error naming the line (the ids are the outcomes' paths, not the current
+    config's: ``--config seeds=[1]`` changes the engines study's ids)."""
     from pathlib import Path
 
     root = root or config.get("results_dir", "results")
@@ -284,9 +285,14 @@ def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
         if not config_id:
             continue
         try:
-            committed = (Path(root) / outcome_path(config_id)).is_file()
+            outcome = Path(root) / outcome_path(config_id)
         except KeyError:
-            committed = False
+            outcome = None
+        # an outcome being made again (Snakemake removes it first; an interrupted job leaves it
+        # so) keeps its record, written after it: still a committed one
+        committed = outcome is not None and (
+            outcome.is_file() or Path(f"{outcome}.provenance").is_file()
+        )
         if not committed:
             raise UserError(
                 f"{path}, line {n}: {config_id!r} names no committed outcome under {root} (e.g. "

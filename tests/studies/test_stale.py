@@ -51,3 +51,15 @@ def test_the_committed_list_names_committed_outcomes(config):
 
     for config_id in stale_outcomes(config):
         assert Path("results", outcome_path(config_id)).is_file(), config_id
+
+
+def test_a_listed_outcome_being_made_again_is_still_listed(tmp_path, config):
+    # Snakemake removes an output before its job runs; the record beside it stays
+    from sims.studies import outcome_path
+
+    _outcomes(tmp_path, "panel/m18")
+    outcome = tmp_path / outcome_path("panel/m18")
+    outcome.with_name(outcome.name + ".provenance").write_text("{}")
+    outcome.unlink()
+    (tmp_path / "stale.txt").write_text("panel/m18  # being made\n")
+    assert stale_outcomes(config, str(tmp_path)) == {"panel/m18": "being made"}
