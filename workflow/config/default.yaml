@@ -69,7 +69,7 @@ setup_a:
     viscous_friction_n_s_per_m: 50.0     # [chosen] Φ(v) = c v, straight as Fig. 4(a); 15 N at the hand's 0.3 m/s peak speed
     actuation_delay_ticks: 1             # [chosen] a servo amplifier and bus apply tick k's command from tick k + 1
     motor_peak_torque_nm: 1.91           # [datasheet] Yaskawa Σ-II 200 W servomotors (SGMAH-02A, SGMPH-02A) with their SERVOPACK: instantaneous peak torque 1.91 N m (rated 0.637); 600 N at the screw through the 20 mm lead: the actuator delivers no more
-    physics_substeps: 4                  # [chosen] 0.25 ms PyBullet steps, kept until every committed result is made again: the convergence study picks 8 (results/tables/convergence_steps.csv, 2026-12-21); at 4, P's −x peak is 0.15 N high (first order, over the 0.1 N tolerance) and algFC2's hold velocity 2.4 % low (docs/model.md, "The physics step")
+    physics_substeps: 4                  # [chosen] 0.25 ms PyBullet steps, kept until every committed result is made again: the convergence study picks 8 (results/tables/convergence_steps.csv, 2026-12-21, with the compensator's exact hold); at 4, P's −x peak is 0.15 N high (first order, over the 0.1 N tolerance) and algFC2's hold velocity 2.4 % low (docs/model.md, "The physics step")
   compensator:
     stiffness_n_per_m: 1.2e+6             # K, Sec. 5.1
     alpha_per_s: 20.0                    # α, Sec. 5.1
@@ -108,7 +108,7 @@ setup_b:
     viscous_friction_nm_s_per_rad: [6.85, 9.56, 3.15]  # [chosen] a straight symmetric Φ equal to the Coulomb level at 1 rad/s
     gravity_m_per_s2: 9.81                     # [constant] standard gravity
     solver_inner_iterations: 50                # [chosen] Bullet's inner iterations for the three coupled friction motors: a held arm sticks exactly from 20 (10 let it creep 0.10 count/s, 15 1e-4: tests/physics/test_solver_iterations.py), and with 10 case C's −x peaks at 4 substeps were 93 N against 19 at 32 (the convergence study); 50 gives 2.5× that margin, and with it the 4-substep C −x agrees with 32's over 32 seeds (docs/model.md, "The physics step"); it costs a Setup B session about 17 % more CPU than 10
-    physics_substeps: 4                        # [chosen] kept until every committed result is made again: the convergence study picks 8 (results/tables/convergence_steps.csv, 2026-12-21); at 4, CD's −y peak is 5.8 N (12 %) below 32's over 32 seeds, and the claims at 8 on four seeds moved 1 of 80 verdicts (docs/model.md, "The physics step")
+    physics_substeps: 4                        # [chosen] kept until every committed result is made again: the convergence study picks 16 (results/tables/convergence_steps.csv, 2026-12-21, with the compensator's exact hold): at 4 every statistic agrees with 32's, at 8 CD's −x peak is 1.2 N high over 32 seeds while 4 and 16 agree, which fresh seeds are yet to confirm (docs/model.md, "The physics step")
   compensator:
     stiffness_nm_per_rad: 5.0e+4               # K, Sec. 5.2
     alpha_per_s: 20.0                          # α, Sec. 5.2
