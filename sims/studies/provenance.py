@@ -11,7 +11,8 @@ study's code set (the package modules and workflow scripts its jobs ran, as
 default target regenerates the paper-style run and every table made from the outcomes, and no
 study session whose result is already committed. An outcome listed in ``stale.txt`` (made under
 an earlier model while a regeneration longer than a session is under way) is read as committed
-too, so that a first run stays minutes, and is named as stale at the run's start. An outcome whose
+too while its configuration is the one at hand (:func:`same_config`), so that a first run stays
+minutes, and is named as stale at the run's start. An outcome whose
 record differs (the code or config changed) and is not listed, is missing, or is asked for with
 the config key ``regenerate`` (:func:`requested`; ``stale`` asks for the listed ones) is made again
 by its rules, which write its record anew.
@@ -41,6 +42,7 @@ __all__ = [
     "read_record",
     "record",
     "requested",
+    "same_config",
     "sha256_of",
     "unlist_stale",
     "write_record",
@@ -127,6 +129,17 @@ def current(path: str | Path, expected: str) -> bool:
     """True when the outcome ``path`` exists and its record is ``expected`` (:func:`record` of
     the code and config at hand)."""
     return Path(path).is_file() and read_record(path) == expected
+
+
+def same_config(path: str | Path, expected: str) -> bool:
+    """True when the outcome ``path`` exists and its record's configuration digest is
+    ``expected``'s: made from the configuration at hand, whatever the code (an outcome listed in
+    ``stale.txt`` is read only so; another configuration's is made again)."""
+    try:
+        made = json.loads(read_record(path) or "")["config_sha256"]
+        return Path(path).is_file() and made == json.loads(expected)["config_sha256"]
+    except (ValueError, KeyError, TypeError):
+        return False
 
 
 def requested(value: object, ids: Iterable[str], stale: Iterable[str] = ()) -> set[str]:

@@ -112,3 +112,17 @@ def test_a_runs_summary_names_the_outcomes_read_though_listed_stale():
     assert "the code and config at hand): 1 study outcomes (panel 1)" in lines[1]
     assert lines[2].startswith("made under an earlier model and read as they are")
     assert "2 study outcomes (panel 1, realism 1)" in lines[2]
+
+
+def test_an_outcome_of_the_same_config_made_by_other_code_has_the_same_config(tmp_path):
+    from sims.studies.provenance import record, same_config
+
+    outcome = tmp_path / "s2.csv"
+    outcome.write_text("rows\n")
+    expected = record("a" * 64, {"id": "x", "run": {"seed": 0}})
+    (tmp_path / "s2.csv.provenance").write_text(record("b" * 64, {"id": "x", "run": {"seed": 0}}))
+    assert same_config(outcome, expected)
+    (tmp_path / "s2.csv.provenance").write_text(record("a" * 64, {"id": "x", "run": {"seed": 1}}))
+    assert not same_config(outcome, expected)
+    (tmp_path / "s2.csv.provenance").write_text("{}\n")
+    assert not same_config(outcome, expected)

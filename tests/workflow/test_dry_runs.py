@@ -4,6 +4,7 @@ are (``--config regenerate=[<study>]`` makes a study's again). The paper's is in
 run; the studies' (5 to 16 s each) behind the marker ``workflow``, which CI runs (the smoke run
 end to end is tests/workflow/test_workflow.py's)."""
 
+import json
 import re
 import shutil
 import subprocess
@@ -42,7 +43,7 @@ def test_dry_run_of_the_convergence_study_is_consistent():
     sessions = [i for i in ids if "/identify/" not in i and i not in more]
     finer = len(load()["convergence"]["finer"])  # each a first batch (seeds 0–7) and a "-n" one
     assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 5 * 8 + finer)
-    assert counts["convergence_follow_up"] == str(len(more)) == str(26 + finer)
+    assert counts["convergence_follow_up"] == str(len(more)) == str(28 + finer)
     assert counts["convergence_identify"] == str(2 * 5)
     assert counts["convergence_table"] == counts["convergence_figure"] == "1"
 
@@ -126,6 +127,8 @@ def test_dry_run_of_the_realism_target_is_consistent():
 
 #: Every study's target with the default one: a dry run of all of them shows what each makes.
 EVERY_TARGET = ("all", "realism", "engines", "guidelines", "convergence")
+#: The rules that make the convergence study's batches.
+CONVERGENCE_RULES = ("convergence_batch", "convergence_follow_up", "convergence_identify")
 
 
 @pytest.mark.workflow
@@ -144,9 +147,9 @@ def test_the_default_target_reads_the_current_committed_outcomes():
 
 @pytest.mark.workflow
 def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
-    """An outcome listed in results/stale.txt is read as committed by the default target, its
-    record not the code's (a first run stays minutes), and made again by
-    ``regenerate=[stale]``, with nothing else."""
+    """An outcome listed in results/stale.txt, its record an earlier code's and the config at
+    hand, is read as committed by the default target (a first run stays minutes), and made
+    again by ``regenerate=[stale]``, with nothing else."""
     from collections import Counter
 
     from sims.config import load
@@ -166,7 +169,9 @@ def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
     extra = "convergence/A/sec5/NC/s2"
     stale_list = tmp_path / "results" / "stale.txt"
     stale_list.write_text(stale_list.read_text() + f"{extra}  # a test\n")
-    (tmp_path / "results" / f"{extra}.csv.provenance").write_text("{}\n")  # not the code's
+    record = tmp_path / "results" / f"{extra}.csv.provenance"
+    made = json.loads(record.read_text())
+    record.write_text(json.dumps({**made, "code_sha256": "0" * 64}))  # an earlier code's
     listed = Counter(i.partition("/")[0] for i in stale_outcomes(load(), str(tmp_path / "results")))
     targets = (*EVERY_TARGET, "--forceall")
     read = _job_counts(*targets, cwd=tmp_path, env=env)
@@ -201,8 +206,12 @@ def test_an_edit_of_the_panels_config_regenerates_the_panel_alone(tmp_path):
 
 @pytest.mark.workflow
 def test_an_edit_of_a_studys_code_regenerates_that_study_alone(tmp_path):
-    """In a copy of the project with the committed outcomes, an edit of the engines study's
-    outcome code makes its seven configurations again and nothing of the other studies."""
+    """In a copy of the project with the committed outcomes, an edit of the convergence study's
+    batch code makes its batches again and nothing of the other studies (those listed stale are
+    read as they are either way)."""
+    from sims.config import load
+    from sims.studies.convergence import batch_ids
+
     env = copy_project(tmp_path)
     tracked = subprocess.run(
         ["git", "ls-files", "-co", "--exclude-standard", "results"],
@@ -215,10 +224,11 @@ def test_an_edit_of_a_studys_code_regenerates_that_study_alone(tmp_path):
         (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
         shutil.copy2(ROOT / name, tmp_path / name)
     before = _job_counts(*EVERY_TARGET, "--forceall", cwd=tmp_path, env=env)
-    assert "simulate_study" not in before
-    code = tmp_path / "analysis" / "studies" / "engines.py"
+    assert "simulate_study" not in before and "convergence_batch" not in before
+    code = tmp_path / "analysis" / "studies" / "convergence" / "batch.py"
     code.write_text(code.read_text() + "\n# an edit\n")
     after = _job_counts(*EVERY_TARGET, "--forceall", cwd=tmp_path, env=env)
-    assert after["simulate_study"] == str(7 * 16)  # 2 engines × 4 seeds, less the reference
-    assert after["engines_outcome"] == "8"
-    assert after["panel_outcome"] == "1" and "guidelines_batch" not in after
+    batches = sum(int(after.get(rule, 0)) for rule in CONVERGENCE_RULES)
+    assert batches == len(batch_ids(load()))
+    assert after["panel_outcome"] == "1" and after["engines_outcome"] == "1"
+    assert "simulate_study" not in after and "guidelines_batch" not in after

@@ -93,14 +93,17 @@ RECORDS = records(config, CONFIGS)
 STALE = set(stale_outcomes(config, RESULTS))
 REGENERATE = provenance.requested(config.get("regenerate", []), RECORDS, STALE)
 #: The study outcomes taken as committed: current (their record is the one above) or listed
-#: stale, and not asked for. No rule makes them in this run: Snakemake reads them as sources. A
-#: listed one is read as it is, so that a first run stays minutes while a regeneration longer
-#: than a session is under way; the run says how many it reads so.
+#: stale and of the configuration at hand, and not asked for. No rule makes them in this run:
+#: Snakemake reads them as sources. A listed one is read as it is, so that a first run stays
+#: minutes while a regeneration longer than a session is under way; the run says how many.
 TAKEN = {
     i
     for i, expected in RECORDS.items()
     if i not in REGENERATE
-    and (i in STALE or provenance.current(f"{RESULTS}/{outcome_path(i)}", expected))
+    and (
+        provenance.current(f"{RESULTS}/{outcome_path(i)}", expected)
+        or (i in STALE and provenance.same_config(f"{RESULTS}/{outcome_path(i)}", expected))
+    )
 }
 if TAKEN & STALE:
     print(
