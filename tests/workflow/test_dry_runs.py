@@ -125,6 +125,22 @@ def test_dry_run_of_the_realism_target_is_consistent():
     assert counts["realism_table"] == counts["realism_figure"] == "1"
 
 
+def _copy_with_results(tmp_path):
+    """A copy of the project in ``tmp_path`` with its committed results; its environment."""
+    env = copy_project(tmp_path)
+    tracked = subprocess.run(
+        ["git", "ls-files", "-co", "--exclude-standard", "results"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    for name in tracked:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        shutil.copy2(ROOT / name, tmp_path / name)
+    return env
+
+
 #: Every study's target with the default one: a dry run of all of them shows what each makes.
 EVERY_TARGET = ("all", "realism", "engines", "guidelines", "convergence")
 #: The rules that make the convergence study's batches.
@@ -155,17 +171,7 @@ def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
     from sims.config import load
     from sims.studies import stale_outcomes
 
-    env = copy_project(tmp_path)
-    tracked = subprocess.run(
-        ["git", "ls-files", "-co", "--exclude-standard", "results"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.split()
-    for name in tracked:
-        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(ROOT / name, tmp_path / name)
+    env = _copy_with_results(tmp_path)
     extra = "convergence/A/sec5/NC/s2"
     stale_list = tmp_path / "results" / "stale.txt"
     stale_list.write_text(stale_list.read_text() + f"{extra}  # a test\n")
@@ -212,17 +218,7 @@ def test_an_edit_of_a_studys_code_regenerates_that_study_alone(tmp_path):
     from sims.config import load
     from sims.studies.convergence import batch_ids
 
-    env = copy_project(tmp_path)
-    tracked = subprocess.run(
-        ["git", "ls-files", "-co", "--exclude-standard", "results"],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-        check=True,
-    ).stdout.split()
-    for name in tracked:
-        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
-        shutil.copy2(ROOT / name, tmp_path / name)
+    env = _copy_with_results(tmp_path)
     before = _job_counts(*EVERY_TARGET, "--forceall", cwd=tmp_path, env=env)
     assert "simulate_study" not in before and "convergence_batch" not in before
     code = tmp_path / "analysis" / "studies" / "convergence" / "batch.py"
