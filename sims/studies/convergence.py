@@ -29,6 +29,7 @@ __all__ = [
     "batch_ids",
     "batch_seeds",
     "check_convergence",
+    "confirmation_ids",
     "finer_ids",
     "follow_up_ids",
     "parse_id",
@@ -52,7 +53,7 @@ def batch_ids(config: Mapping) -> list[str]:
                 for case in cases
                 for k in c["substeps"]
             ]
-    return out + follow_up_ids(config) + finer_ids(config)
+    return out + follow_up_ids(config) + finer_ids(config) + confirmation_ids(config)
 
 
 def finer_ids(config: Mapping) -> list[str]:
@@ -90,6 +91,36 @@ def follow_up_ids(config: Mapping) -> list[str]:
     return out
 
 
+def reference_step(config: Mapping, setup: str, experiment: str, case: str) -> int:
+    """The step a case's statistics are compared with: its ``convergence.finer`` step, or the
+    finest of ``convergence.substeps``."""
+    c = config["convergence"]
+    finer = [
+        int(e.split("/")[3])
+        for e in c.get("finer", [])
+        if e.startswith(f"{setup}/{experiment}/{case}/")
+    ]
+    return max([*finer, *c["substeps"]])
+
+
+def confirmation_ids(config: Mapping) -> list[str]:
+    """The third stage's batches, ``convergence/<setup>/<experiment>/<case>/s<k>-c<N>``: fresh
+    seeds ``follow_up_seeds`` … N − 1 (N = ``convergence.confirm_seeds``) of each case and step
+    of ``convergence.confirmations`` and of the case's reference step. The screen (the first two
+    stages) compares many statistics at 95 % with no correction, so some disagree by chance; a
+    disagreement stands only where these seeds, which the screen did not see, confirm it."""
+    c = config["convergence"]
+    n = c.get("confirm_seeds")
+    out: list[str] = []
+    for entry in c.get("confirmations", []):
+        setup, experiment, case, k = entry.split("/")
+        for step in (int(k), reference_step(config, setup, experiment, case)):
+            batch = f"convergence/{setup}/{experiment}/{case}/s{step}-c{n}"
+            if batch not in out:
+                out.append(batch)
+    return out
+
+
 def parse_id(batch_id: str) -> tuple[str, str, str | None, int]:
     """(setup, experiment, case or None, substeps) of a batch id (:func:`batch_ids`)."""
     parts = batch_id.split("/")
@@ -100,10 +131,16 @@ def parse_id(batch_id: str) -> tuple[str, str, str | None, int]:
 
 
 def batch_seeds(config: Mapping, batch_id: str) -> range:
-    """The session seeds a batch runs: 0 … ``convergence.seeds`` − 1, or a follow-up's
-    ``convergence.seeds`` … N − 1 (its id ends in ``-n<N>``)."""
-    first = int(config["convergence"]["seeds"])
-    _, _, n = batch_id.rpartition("/")[2].partition("-n")
+    """The session seeds a batch runs: 0 … ``convergence.seeds`` − 1, a follow-up's
+    ``convergence.seeds`` … N − 1 (its id ends in ``-n<N>``), or a confirmation's
+    ``convergence.follow_up_seeds`` … N − 1 (``-c<N>``)."""
+    c = config["convergence"]
+    first = int(c["seeds"])
+    name = batch_id.rpartition("/")[2]
+    _, _, n = name.partition("-n")
+    _, _, confirm = name.partition("-c")
+    if confirm:
+        return range(int(c.get("follow_up_seeds", first)), int(confirm))
     return range(first, int(n)) if n else range(first)
 
 
@@ -165,4 +202,26 @@ def check_convergence(config: Mapping) -> None:
                 f"convergence.follow_ups: {entry!r} is not allowed: its case must be one of the "
                 f"study's {experiment} cases ({', '.join(cases)}) and its step one of "
                 f"convergence.substeps but the finest ({', '.join(map(str, sorted(steps)[:-1]))})"
+            )
+    _check_confirmations(c)
+
+
+def _check_confirmations(c: Mapping) -> None:
+    """Refuse a confirmation of a case and step the second stage did not measure, or one whose
+    seeds are not fresh."""
+    confirmations = c.get("confirmations", [])
+    if not confirmations:
+        return
+    n, fresh = c.get("confirm_seeds"), c.get("follow_up_seeds", c["seeds"])
+    if n is None or n <= fresh:
+        raise ConfigError(
+            f"convergence.confirm_seeds = {n!r} is not allowed with confirmations: it must exceed "
+            f"convergence.follow_up_seeds ({fresh}), the confirmations running the seeds between"
+        )
+    for entry in confirmations:
+        if entry not in c.get("follow_ups", []):
+            raise ConfigError(
+                f"convergence.confirmations: {entry!r} is not allowed: it must be one of "
+                "convergence.follow_ups (a disagreement the second stage measured is confirmed, "
+                f"on fresh seeds): {', '.join(c.get('follow_ups', [])) or 'none'}"
             )

@@ -25,6 +25,7 @@ from sims.studies.convergence import (
     batch_ids,
     batch_seeds,
     check_convergence,
+    confirmation_ids,
     finer_ids,
     follow_up_ids,
     parse_id,
@@ -152,7 +153,7 @@ def test_batches_cover_every_case_and_step_and_are_committed_outcomes(config):
     c = config["convergence"]
     ids = batch_ids(config)
     per_setup = len(c["substeps"]) * (1 + len(c["cases"]) + len(c["sec6_cases"]))
-    extra = len(follow_up_ids(config)) + len(finer_ids(config))
+    extra = len(follow_up_ids(config)) + len(finer_ids(config)) + len(confirmation_ids(config))
     assert len(ids) == len(set(ids)) == 2 * per_setup + extra
     assert parse_id("convergence/B/sec5/CD/s16") == ("B", "sec5", "CD", 16)
     assert parse_id("convergence/A/identify/s8") == ("A", "identify", None, 8)
@@ -179,6 +180,8 @@ def test_a_batch_config_changes_the_step_and_the_cycles_only(config):
         ("follow_ups", ["B/sec5/CD/32"], r"follow_ups: 'B/sec5/CD/32' is not allowed: .* but the"),
         ("follow_ups", ["A/sec5/alpha_H/4"], r"'A/sec5/alpha_H/4' is not allowed: its case must"),
         ("follow_up_seeds", 8, r"convergence.follow_up_seeds = 8 is not allowed with follow_ups"),
+        ("confirmations", ["A/sec5/NC/8"], r"confirmations: 'A/sec5/NC/8' is not allowed: it must"),
+        ("confirm_seeds", 32, r"convergence.confirm_seeds = 32 is not allowed with confirmations"),
         ("finer", ["A/sec6/alpha_H/32"], r"finer: 'A/sec6/alpha_H/32' is not allowed: .* finer"),
         ("finer", ["B/sec5/alpha_N/64"], r"finer: 'B/sec5/alpha_N/64' is not allowed: its case"),
     ],

@@ -70,6 +70,30 @@ rule convergence_follow_up:
         "../scripts/convergence_batch.py"
 
 
+rule convergence_confirmation:
+    """The third stage: fresh seeds of one case at one step and at its reference
+    (sims.studies.convergence.confirmation_ids)."""
+    input:
+        friction=reference("identified/{setup}.json"),
+        code=code("convergence"),
+    output:
+        reference("convergence/{setup}/{experiment}/{case}/s{substeps}-c{seeds}.csv"),
+    log:
+        reference("convergence/{setup}/{experiment}/{case}/s{substeps}-c{seeds}.log"),
+    params:
+        config=convergence_config(),
+        seeds=lambda w: list(batch_seeds(config, f"convergence/{w.setup}/{w.experiment}/{w.case}/s{w.substeps}-c{w.seeds}")),
+        record=lambda w: RECORDS[f"convergence/{w.setup}/{w.experiment}/{w.case}/s{w.substeps}-c{w.seeds}"],
+    wildcard_constraints:
+        setup=not_taken("[AB]", "convergence/", ".csv"),
+        experiment="sec5|sec6",
+        case=CONVERGENCE_CASES,
+        substeps=r"\d+",
+        seeds=r"\d+",
+    script:
+        "../scripts/convergence_batch.py"
+
+
 rule convergence_identify:
     """The setup's friction identified at one step (analysis.studies.convergence.batch)."""
     input:
@@ -108,6 +132,7 @@ rule convergence_table:
             "hold_travel_m": config["convergence"]["travel_tolerance_m"],
             "hold_velocity_rms_m_per_s": config["convergence"]["velocity_tolerance_m_per_s"],
         },
+        confirm_from=config["convergence"].get("follow_up_seeds", config["convergence"]["seeds"]),
     script:
         "../scripts/convergence_table.py"
 

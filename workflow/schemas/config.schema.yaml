@@ -676,6 +676,24 @@ properties:
         uniqueItems: true
         items: {type: string, pattern: "^[AB]/(sec5|sec6)/[A-Za-z0-9_]+/[0-9]+$"}
         default: []
+      confirmations:
+        description: >
+          The third stage: cases and steps of follow_ups whose disagreement is tested again on
+          fresh seeds follow_up_seeds … confirm_seeds − 1, at the step and at the case's
+          reference, each "<setup>/<experiment>/<case>/<substeps>" (e.g. "B/sec5/CD/8"); a
+          disagreement stands only where the fresh seeds' interval excludes the reference on
+          the same side.
+        type: array
+        uniqueItems: true
+        items: {type: string, pattern: "^[AB]/(sec5|sec6)/[A-Za-z0-9_]+/[0-9]+$"}
+        default: []
+      confirm_seeds:
+        description: >
+          Seeds follow_up_seeds … confirm_seeds − 1 for the confirmations (more than
+          follow_up_seeds where confirmations names any).
+        type: integer
+        minimum: 2
+        default: 64
       finer:
         description: >
           Cases whose statistics still move at the finest step of substeps, each

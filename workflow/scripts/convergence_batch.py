@@ -1,4 +1,4 @@
-"""Snakemake script of rules convergence_batch and convergence_follow_up."""
+"""Snakemake script of rules convergence_batch, convergence_follow_up and convergence_confirmation."""
 
 import sys
 
@@ -17,7 +17,7 @@ rows = batch_table(
     int(w.substeps),
     snakemake.input.friction,
     lambda line: print(line, file=sys.stderr, flush=True),
-    snakemake.params.get("seeds"),  # a follow-up's; the first stage's: convergence.seeds
+    snakemake.params.get("seeds"),  # a follow-up's or a confirmation's; else convergence.seeds
 )
 write_csv(rows, snakemake.output[0], index=False)
 record(snakemake.output[0])

@@ -13,7 +13,7 @@ from sims.files import start_job, write_csv
 start_job(snakemake.log[0])
 rows = pd.concat([pd.read_csv(p) for p in snakemake.input.batches], ignore_index=True)
 p = snakemake.params
-table = step_table(session_means(rows), p.confidence, p.tolerances)
+table = step_table(session_means(rows), p.confidence, p.tolerances, p.confirm_from)
 out = snakemake.output
 write_csv(table, out.table, index=False)
 write_csv(chosen_step(table), out.steps, index=False)

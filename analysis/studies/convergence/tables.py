@@ -76,48 +76,82 @@ def _paired(x: np.ndarray, ref: np.ndarray, confidence: float) -> tuple[float, f
     return mean, mean - half, mean + half, float(stats.ttest_rel(x, ref).pvalue)
 
 
+def _agrees(low: float, high: float, tolerance: float) -> bool:
+    """An interval that holds 0, or lies within ± ``tolerance``; a missing one does not."""
+    if math.isnan(low):
+        return False
+    return bool(low <= 0 <= high or max(abs(low), abs(high)) <= tolerance)
+
+
 def step_table(
-    sessions: pd.DataFrame, confidence: float, tolerances: Mapping[str, float] | None = None
+    sessions: pd.DataFrame,
+    confidence: float,
+    tolerances: Mapping[str, float] | None = None,
+    confirm_from: int | None = None,
 ) -> pd.DataFrame:
     """Per setup, experiment, case, statistic and step: the sessions' mean and sd over seeds, the
     paired difference against the finest step with its ``confidence`` interval and p, the
     two-sample Kolmogorov–Smirnov p of the two steps' session means, and ``agrees``: the interval
     holds 0, or lies within ± the statistic's tolerance (``tolerances``: a statistic's name, its
-    direction aside → a difference the rig does not resolve, in its unit; none: 0)."""
+    direction aside → a difference the rig does not resolve, in its unit; none: 0).
+
+    Seeds from ``confirm_from`` on are the confirmation's, fresh: they are left out of the
+    screen above and compared apart (``confirm_n``, ``confirm_difference``, ``confirm_low``,
+    ``confirm_high``); a screen's disagreement stands only where their interval disagrees too,
+    on the same side."""
     tolerances = tolerances or {}
     rows = []
     keys = ["setup", "experiment", "case", "statistic"]
     for key, group in sessions.groupby(keys, sort=False):
         by_step = group.pivot(index="seed", columns="substeps", values="value")
+        fresh = (
+            by_step.iloc[0:0] if confirm_from is None else by_step[by_step.index >= confirm_from]
+        )
+        by_step = by_step.drop(fresh.index)
         finest = max(by_step.columns)
+        tolerance = tolerances.get(key[3].split(" ")[0], 0.0)
         for k in sorted(by_step.columns):
-            pair = by_step[[k, finest]].dropna()
-            x, ref = pair[k].to_numpy(), pair[finest].to_numpy()
-            values = by_step[k].dropna().to_numpy()
-            row = dict(zip(keys, key, strict=True))
-            row |= {
-                "substeps": int(k),
-                "finest": int(finest),
-                "n_sessions": len(values),
-                "mean": float(values.mean()) if len(values) else math.nan,
-                "sd": float(values.std(ddof=1)) if len(values) > 1 else math.nan,
-            }
-            if k == finest:
-                row |= dict.fromkeys(("difference", "low", "high", "p_paired", "p_ks"), math.nan)
-                row["agrees"] = True
-            else:
-                diff, low, high, p = _paired(x, ref, confidence)
-                ks = stats.ks_2samp(values, by_step[finest].dropna().to_numpy()).pvalue
-                row |= {"difference": diff, "low": low, "high": high, "p_paired": p}
-                row["p_ks"] = float(ks)
-                tolerance = tolerances.get(key[3].split(" ")[0], 0.0)
-                row["agrees"] = (
-                    bool(low <= 0 <= high or max(abs(low), abs(high)) <= tolerance)
-                    if not math.isnan(low)
-                    else False
+            row = dict(zip(keys, key, strict=True)) | _step_row(by_step, k, finest, confidence)
+            row["agrees"] = bool(k == finest) or _agrees(row["low"], row["high"], tolerance)
+            row |= _confirmation(fresh, k, finest, confidence)
+            if not row["agrees"] and row["confirm_n"] >= 2:
+                same_side = math.copysign(1, row["confirm_difference"]) == math.copysign(
+                    1, row["difference"]
                 )
+                low, high = row["confirm_low"], row["confirm_high"]
+                row["agrees"] = not same_side or _agrees(low, high, tolerance)
             rows.append(row)
     return pd.DataFrame(rows)
+
+
+def _step_row(by_step: pd.DataFrame, k: int, finest: int, confidence: float) -> dict:
+    """The screen's columns of one step: its sessions and their paired difference with the
+    finest step's (NaN at the finest step itself)."""
+    values = by_step[k].dropna().to_numpy()
+    row = {
+        "substeps": int(k),
+        "finest": int(finest),
+        "n_sessions": len(values),
+        "mean": float(values.mean()) if len(values) else math.nan,
+        "sd": float(values.std(ddof=1)) if len(values) > 1 else math.nan,
+    }
+    if k == finest:
+        return row | dict.fromkeys(("difference", "low", "high", "p_paired", "p_ks"), math.nan)
+    pair = by_step[[k, finest]].dropna()
+    diff, low, high, p = _paired(pair[k].to_numpy(), pair[finest].to_numpy(), confidence)
+    ks = stats.ks_2samp(values, by_step[finest].dropna().to_numpy()).pvalue
+    return row | {"difference": diff, "low": low, "high": high, "p_paired": p, "p_ks": float(ks)}
+
+
+def _confirmation(fresh: pd.DataFrame, k: int, finest: int, confidence: float) -> dict:
+    """The confirmation's columns of one step: its fresh seeds' paired difference with the
+    finest step's (``confirm_n`` 0 and NaN where it has none)."""
+    names = ("confirm_difference", "confirm_low", "confirm_high")
+    if k == finest or k not in fresh.columns or finest not in fresh.columns:
+        return {"confirm_n": 0} | dict.fromkeys(names, math.nan)
+    pair = fresh[[k, finest]].dropna()
+    diff, low, high, _ = _paired(pair[k].to_numpy(), pair[finest].to_numpy(), confidence)
+    return {"confirm_n": len(pair)} | dict(zip(names, (diff, low, high), strict=True))
 
 
 def study_tolerances(study: Mapping) -> dict[str, float]:
