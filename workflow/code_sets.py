@@ -20,7 +20,7 @@ from pathlib import Path
 
 import analysis
 import sims
-from sims.files import code_digest
+from sims.files import code_digest, write_text
 from sims.studies import provenance, study_ids
 
 SIMS_ROOT = Path(sims.__file__).resolve().parent
@@ -180,18 +180,50 @@ def commits_of(paths: Iterable[str], folders: Iterable[str]) -> dict[str, str]:
     return out
 
 
+def list_stale(
+    expected: Mapping[str, str], ids: Iterable[str], root: str | Path, reason: str
+) -> list[str]:
+    """List in ``stale.txt`` under ``root`` each of ``ids`` whose committed outcome is not
+    current, with ``config=`` the configuration digest at hand (``expected``: id → record) and
+    ``reason``, so that it is read as it is until made again (a model change that moves every
+    configuration: the outcomes stay a first run's while a regeneration longer than a session
+    is under way); a line already there for one of them is replaced. Returns the ids listed."""
+    import json
+
+    from sims.studies import STALE_FILE, outcome_path
+
+    path = Path(root) / STALE_FILE
+    ids = [
+        i
+        for i in ids
+        if (Path(root) / outcome_path(i)).is_file()
+        and not provenance.current(Path(root) / outcome_path(i), expected[i])
+    ]
+    lines = path.read_text(encoding="utf-8").splitlines() if path.is_file() else []
+    listed = set(ids)
+    kept = [line for line in lines if (line.partition("#")[0].split() or [""])[0] not in listed]
+    for i in ids:
+        digest = json.loads(expected[i])["config_sha256"]
+        kept.append(f"{i}  config={digest}  # {reason}")
+    write_text(path, "".join(f"{line}\n" for line in kept))
+    return ids
+
+
 def main(argv: list[str] | None = None) -> None:
     """``python -m workflow.code_sets record [ID ...]``: write the records at hand beside the
     committed outcomes named (default: every one), marking them current. Only for outcomes known
     to be what the code at hand makes: after a change shown not to move them (regenerated and
-    compared byte for byte, .ci/recheck_studies.py), or when the records are first written."""
+    compared byte for byte, .ci/recheck_studies.py), or when the records are first written.
+    ``python -m workflow.code_sets list --reason TEXT [ID ...]``: list those of them that are not
+    current in stale.txt with the configuration at hand (:func:`list_stale`)."""
     import argparse
 
     from sims.config import load
     from sims.studies import configurations, outcome_path
 
     parser = argparse.ArgumentParser(prog="python -m workflow.code_sets", description=main.__doc__)
-    parser.add_argument("command", choices=["record"])
+    parser.add_argument("command", choices=["record", "list"])
+    parser.add_argument("--reason", help="list: why they are listed (e.g. the model change)")
     parser.add_argument("ids", nargs="*", metavar="ID", help="e.g. panel/m07 (default: all)")
     parser.add_argument("--results", default="results", help="the results root (default results)")
     args = parser.parse_args(argv)
@@ -200,6 +232,12 @@ def main(argv: list[str] | None = None) -> None:
     unknown = sorted(set(args.ids) - set(expected))
     if unknown:
         parser.error(f"{unknown[0]} is not a study configuration of this config (e.g. panel/m07)")
+    if args.command == "list":
+        if not args.reason:
+            parser.error("list: give --reason, the model change the listed outcomes predate")
+        listed = list_stale(expected, args.ids or expected, args.results, args.reason)
+        print(f"stale: {len(listed)} outcomes listed in {args.results}/stale.txt")
+        return
     written = 0
     for i in args.ids or expected:
         path = Path(args.results) / outcome_path(i)

@@ -66,6 +66,7 @@ __all__ = [
     "read_outcome",
     "realism_ids",
     "sample",
+    "stale_configs",
     "stale_outcomes",
     "study_ids",
     "unlist_stale",
@@ -273,17 +274,37 @@ def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
     whose committed outcome is not there (neither it nor its record, which stays while it is
     made again) is an error naming the line (the ids are the outcomes' paths, not the current
     config's: ``--config seeds=[1]`` changes the engines study's ids)."""
+    return {i: reason for i, (_, reason) in _stale_lines(config, root).items()}
+
+
+def stale_configs(config: Mapping, root: str | None = None) -> dict[str, str]:
+    """{id: the configuration digest its line names} of the :data:`STALE_FILE` lines that carry
+    ``config=<sha256>``: listed when the project's configuration moved (a model change that
+    changes every configuration, such as the physics step), such an outcome is read as it is
+    while its configuration's digest is the listed one, not its record's."""
+    return {i: digest for i, (digest, _) in _stale_lines(config, root).items() if digest}
+
+
+def _stale_lines(config: Mapping, root: str | None) -> dict[str, tuple[str | None, str]]:
+    """{id: (listed configuration digest or None, reason)} of :data:`STALE_FILE`."""
     from pathlib import Path
 
     root = root or config.get("results_dir", "results")
     path = Path(root) / STALE_FILE
     if not path.is_file():
         return {}
-    out = {}
+    out: dict[str, tuple[str | None, str]] = {}
     for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        config_id, _, reason = (part.strip() for part in line.partition("#"))
-        if not config_id:
+        head, _, reason = (part.strip() for part in line.partition("#"))
+        if not head:
             continue
+        config_id, *rest = head.split()
+        digest = rest[0].removeprefix("config=") if rest else None
+        if len(rest) > 1 or (rest and not _is_sha256(digest)):
+            raise UserError(
+                f"{path}, line {n}: {' '.join(rest)!r} is not allowed after the id; allowed: "
+                "nothing, or config=<the 64 hex digits of a configuration digest>, then # reason"
+            )
         try:
             outcome = Path(root) / outcome_path(config_id)
         except KeyError:
@@ -298,8 +319,12 @@ def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
                 f"{path}, line {n}: {config_id!r} names no committed outcome under {root} (e.g. "
                 "panel/m07); each line is a study configuration's id, then an optional # reason"
             )
-        out[config_id] = reason
+        out[config_id] = (digest, reason)
     return out
+
+
+def _is_sha256(text: str | None) -> bool:
+    return text is not None and len(text) == 64 and all(c in "0123456789abcdef" for c in text)
 
 
 def study_ids(config: Mapping) -> list[str]:

@@ -11,8 +11,9 @@ study's code set (the package modules and workflow scripts its jobs ran, as
 default target regenerates the paper-style run and every table made from the outcomes, and no
 study session whose result is already committed. An outcome listed in ``stale.txt`` (made under
 an earlier model while a regeneration longer than a session is under way) is read as committed
-too while its configuration is the one at hand (:func:`same_config`), so that a first run stays
-minutes, and is named as stale at the run's start. An outcome whose
+too while its configuration is the one at hand (:func:`same_config`), or the one its line names
+(:func:`readable_as_listed`: a model change that moved every configuration), so that a first run
+stays minutes, and is named as stale at the run's start. An outcome whose
 record differs (the code or config changed) and is not listed, is missing, or is asked for with
 the config key ``regenerate`` (:func:`requested`; ``stale`` asks for the listed ones) is made again
 by its rules, which write its record anew.
@@ -40,6 +41,7 @@ __all__ = [
     "current",
     "inputs",
     "read_record",
+    "readable_as_listed",
     "record",
     "requested",
     "same_config",
@@ -140,6 +142,19 @@ def same_config(path: str | Path, expected: str) -> bool:
         return Path(path).is_file() and made == json.loads(expected)["config_sha256"]
     except (ValueError, KeyError, TypeError):
         return False
+
+
+def readable_as_listed(path: str | Path, expected: str, listed: str | None = None) -> bool:
+    """True when a listed outcome (``stale.txt``) is read as it is: made from the configuration
+    at hand (:func:`same_config`), or its line names the configuration digest at hand
+    (``listed``: the project's configuration when a model change moved every one)."""
+    if same_config(path, expected):
+        return True
+    try:
+        at_hand = json.loads(expected)["config_sha256"]
+    except (ValueError, KeyError, TypeError):
+        return False
+    return listed is not None and listed == at_hand and Path(path).is_file()
 
 
 def requested(value: object, ids: Iterable[str], stale: Iterable[str] = ()) -> set[str]:

@@ -126,3 +126,24 @@ def test_an_outcome_of_the_same_config_made_by_other_code_has_the_same_config(tm
     assert not same_config(outcome, expected)
     (tmp_path / "s2.csv.provenance").write_text("{}\n")
     assert not same_config(outcome, expected)
+
+
+def test_a_listed_outcome_is_read_under_the_configuration_its_line_names(tmp_path):
+    """A model change that moves every configuration (the physics step): the line's digest is
+    the configuration at hand, so the outcome is read as it is; any other configuration (a
+    user's edit after the listing) makes it again."""
+    import json
+
+    from sims.studies.provenance import readable_as_listed, record
+
+    outcome = tmp_path / "outcome.json"
+    outcome.write_text("{}\n")
+    (tmp_path / "outcome.json.provenance").write_text(record("b" * 64, {"run": {"step": 4}}))
+    expected = record("a" * 64, {"run": {"step": 8}})
+    at_hand = json.loads(expected)["config_sha256"]
+    assert readable_as_listed(outcome, expected, at_hand)
+    assert not readable_as_listed(outcome, expected, None)  # listed with no digest: same config
+    assert not readable_as_listed(outcome, expected, "c" * 64)  # another configuration
+    assert readable_as_listed(outcome, record("a" * 64, {"run": {"step": 4}}), None)
+    outcome.unlink()
+    assert not readable_as_listed(outcome, expected, at_hand)

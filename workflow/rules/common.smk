@@ -7,7 +7,7 @@ import sys
 import time
 from pathlib import Path
 
-from sims.studies import configurations, id_pattern, outcome_path, realism_ids, stale_outcomes
+from sims.studies import configurations, id_pattern, outcome_path, realism_ids, stale_configs, stale_outcomes
 from sims.studies import study_ids
 from sims.studies import provenance
 from workflow.code_sets import (
@@ -91,9 +91,11 @@ RECORDS = records(config, CONFIGS)
 #: The ids listed stale (made under an earlier model, results/stale.txt), and those that the
 #: config key regenerate asks to make again ('stale' asks for the listed ones).
 STALE = set(stale_outcomes(config, RESULTS))
+#: Of those, the configuration digest each line names (listed when a model change moved them).
+STALE_CONFIGS = stale_configs(config, RESULTS)
 REGENERATE = provenance.requested(config.get("regenerate", []), RECORDS, STALE)
 #: The study outcomes taken as committed: current (their record is the one above) or listed
-#: stale and of the configuration at hand, and not asked for. No rule makes them in this run:
+#: stale and of the configuration at hand or the one their line names, and not asked for. No rule makes them in this run:
 #: Snakemake reads them as sources. A listed one is read as it is, so that a first run stays
 #: minutes while a regeneration longer than a session is under way; the run says how many.
 TAKEN = {
@@ -102,7 +104,12 @@ TAKEN = {
     if i not in REGENERATE
     and (
         provenance.current(f"{RESULTS}/{outcome_path(i)}", expected)
-        or (i in STALE and provenance.same_config(f"{RESULTS}/{outcome_path(i)}", expected))
+        or (
+            i in STALE
+            and provenance.readable_as_listed(
+                f"{RESULTS}/{outcome_path(i)}", expected, STALE_CONFIGS.get(i)
+            )
+        )
     )
 }
 if TAKEN & STALE:
