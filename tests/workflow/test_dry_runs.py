@@ -35,16 +35,18 @@ def test_dry_run_of_the_convergence_study_is_consistent():
     (each setup's cases at each step, and its identification at each step), then the tables and
     the figure."""
     from sims.config import load
-    from sims.studies.convergence import batch_ids, finer_ids, follow_up_ids
+    from sims.studies.convergence import batch_ids, confirmation_ids, finer_ids, follow_up_ids
 
     counts = _job_counts("convergence", "--forceall", config=["regenerate=[convergence]"])
     ids = batch_ids(load())
     more = [i for i in follow_up_ids(load()) + finer_ids(load()) if "-n" in i]  # seeds past 0–7
-    sessions = [i for i in ids if "/identify/" not in i and i not in more]
+    sessions = [i for i in ids if "/identify/" not in i and i not in more and "-c" not in i]
     finer = len(load()["convergence"]["finer"])  # each a first batch (seeds 0–7) and a "-n" one
     assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 5 * 8 + finer)
     assert counts["convergence_follow_up"] == str(len(more)) == str(28 + finer)
     assert counts["convergence_identify"] == str(2 * 5)
+    fresh = confirmation_ids(load())  # seeds 32–63 at a step and its case's reference
+    assert counts["convergence_confirmation"] == str(len(fresh)) == str(2)
     assert counts["convergence_table"] == counts["convergence_figure"] == "1"
 
 
@@ -144,7 +146,12 @@ def _copy_with_results(tmp_path):
 #: Every study's target with the default one: a dry run of all of them shows what each makes.
 EVERY_TARGET = ("all", "realism", "engines", "guidelines", "convergence")
 #: The rules that make the convergence study's batches.
-CONVERGENCE_RULES = ("convergence_batch", "convergence_follow_up", "convergence_identify")
+CONVERGENCE_RULES = (
+    "convergence_batch",
+    "convergence_follow_up",
+    "convergence_confirmation",
+    "convergence_identify",
+)
 
 
 @pytest.mark.workflow
@@ -185,7 +192,7 @@ def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
     assert "convergence_batch" not in read and "guidelines_batch" not in read
     made = _job_counts(*targets, config=["regenerate=[stale]"], cwd=tmp_path, env=env)
     assert int(made["panel_outcome"]) == 1 + listed["panel"]  # member 0's and the listed
-    batches = int(made["convergence_batch"]) + int(made.get("convergence_follow_up", 0))
+    batches = sum(int(made.get(rule, 0)) for rule in CONVERGENCE_RULES)
     assert batches == listed["convergence"]
     assert int(made.get("guidelines_batch", 0)) == listed["guidelines"]
 

@@ -364,6 +364,10 @@ def test_the_convergence_study_compares_every_statistic_with_the_finest_step(smo
     assert (table.loc[follow_up, "n_sessions"] == 3).all()
     assert (table.loc[finer & (table["substeps"] == 8), "n_sessions"] == 3).all()
     assert (table.loc[~follow_up & (table["substeps"] < 8), "n_sessions"] <= 2).all()
+    # and its confirmation: two fresh seeds of A's C at 2, paired with 4's, kept out of the screen
+    confirmed = table[follow_up & (table["substeps"] == 2)]
+    assert (confirmed["confirm_n"] == 2).all() and confirmed["confirm_difference"].notna().all()
+    assert (table.loc[~(follow_up & (table["substeps"] == 2)), "confirm_n"] == 0).all()
     steps = pd.read_csv(smoke / "tables" / "convergence_steps.csv")
     assert set(steps["setup"]) == {"A", "B"} and steps.groupby("setup")["chosen"].sum().le(1).all()
     identified = pd.read_csv(smoke / "tables" / "convergence_identified.csv")

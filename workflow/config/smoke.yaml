@@ -37,6 +37,8 @@ convergence:          # the convergence study's whole path: two steps, two seeds
   seeds: 2
   follow_up_seeds: 3  # the second stage's path: one more seed of A's C at both steps
   follow_ups: [A/sec5/C/2]
+  confirmations: [A/sec5/C/2]  # the third stage's path: two fresh seeds of A's C at both steps
+  confirm_seeds: 5
   finer: [A/sec5/NC/8]  # the finer reference's path: A's NC at 8 substeps over 3 seeds, its reference
   sec5_cycles: 1
   cases: [NC, C]
