@@ -242,14 +242,19 @@ def test_halving_the_physics_step_does_not_change_the_peaks():
 @pytest.mark.parametrize("case", ["C", "P"])
 def test_static_state_stable_with_end_effector_held(params, case, engine):
     """K < K_b: with the end-effector stuck, the compensator's negative-spring feedback on the motor
-    mass (net K_b − K > 0) leaves the static state stable: a kick settles and f stops changing."""
+    mass (net K_b − K > 0) leaves the static state stable: a kick settles and f stops changing.
+    The end effector is held half a count from an encoder boundary, where the motor comes to
+    rest: at a boundary itself (x = 0) the motor's approach to rest from one side flips the
+    count by a residual of 1e-22 m (at 8 substeps, after 1.66 s), a quantiser's threshold and
+    not the stability this checks."""
     from sims.params import compensator
 
     plant = plant_class("A", engine)(params)
+    held_m = params.encoder_resolution_m / 2
     try:
         plant.set_coulomb_friction(1e4)
         comp = compensator(load(None, TRUTH), "A", case)
-        plant.reset(12e-6, 0.0)
+        plant.reset(held_m + 12e-6, held_m)
         comp.reset([0.0])
         fs, static = [], []
         for k in range(2000):
