@@ -226,7 +226,7 @@ def main(argv: list[str] | None = None) -> None:
     parser.add_argument("--reason", help="list: why they are listed (e.g. the model change)")
     parser.add_argument("ids", nargs="*", metavar="ID", help="e.g. panel/m07 (default: all)")
     parser.add_argument("--results", default="results", help="the results root (default results)")
-    args = parser.parse_args(argv)
+    args = parser.parse_intermixed_args(argv)  # ids after --reason too
     config = load()
     expected = records(config, configurations(config))
     unknown = sorted(set(args.ids) - set(expected))

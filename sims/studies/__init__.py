@@ -46,10 +46,12 @@ from sims.studies.engines import id_pattern as engine_id_pattern
 from sims.studies.panel import draw_members, member_config
 from sims.studies.provenance import STALE_FILE, requested, unlist_stale
 from sims.studies.realism import VARIANTS, variant_config
+from sims.studies.stale import read_stale
 
 __all__ = [
     "ALIASES",
     "OUTCOME_KEYS",
+    "STALE_FILE",
     "STUDIES",
     "OutcomeError",
     "check_csv",
@@ -274,7 +276,12 @@ def stale_outcomes(config: Mapping, root: str | None = None) -> dict[str, str]:
     whose committed outcome is not there (neither it nor its record, which stays while it is
     made again) is an error naming the line (the ids are the outcomes' paths, not the current
     config's: ``--config seeds=[1]`` changes the engines study's ids)."""
-    return {i: reason for i, (_, reason) in _stale_lines(config, root).items()}
+    return {
+        i: reason
+        for i, (_, reason) in read_stale(
+            root or config.get("results_dir", "results"), outcome_path
+        ).items()
+    }
 
 
 def stale_configs(config: Mapping, root: str | None = None) -> dict[str, str]:
@@ -282,49 +289,13 @@ def stale_configs(config: Mapping, root: str | None = None) -> dict[str, str]:
     ``config=<sha256>``: listed when the project's configuration moved (a model change that
     changes every configuration, such as the physics step), such an outcome is read as it is
     while its configuration's digest is the listed one, not its record's."""
-    return {i: digest for i, (digest, _) in _stale_lines(config, root).items() if digest}
-
-
-def _stale_lines(config: Mapping, root: str | None) -> dict[str, tuple[str | None, str]]:
-    """{id: (listed configuration digest or None, reason)} of :data:`STALE_FILE`."""
-    from pathlib import Path
-
-    root = root or config.get("results_dir", "results")
-    path = Path(root) / STALE_FILE
-    if not path.is_file():
-        return {}
-    out: dict[str, tuple[str | None, str]] = {}
-    for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        head, _, reason = (part.strip() for part in line.partition("#"))
-        if not head:
-            continue
-        config_id, *rest = head.split()
-        digest = rest[0].removeprefix("config=") if rest else None
-        if len(rest) > 1 or (rest and not _is_sha256(digest)):
-            raise UserError(
-                f"{path}, line {n}: {' '.join(rest)!r} is not allowed after the id; allowed: "
-                "nothing, or config=<the 64 hex digits of a configuration digest>, then # reason"
-            )
-        try:
-            outcome = Path(root) / outcome_path(config_id)
-        except KeyError:
-            outcome = None
-        # an outcome being made again (Snakemake removes it first; an interrupted job leaves it
-        # so) keeps its record, written after it: still a committed one
-        committed = outcome is not None and (
-            outcome.is_file() or Path(f"{outcome}.provenance").is_file()
-        )
-        if not committed:
-            raise UserError(
-                f"{path}, line {n}: {config_id!r} names no committed outcome under {root} (e.g. "
-                "panel/m07); each line is a study configuration's id, then an optional # reason"
-            )
-        out[config_id] = (digest, reason)
-    return out
-
-
-def _is_sha256(text: str | None) -> bool:
-    return text is not None and len(text) == 64 and all(c in "0123456789abcdef" for c in text)
+    return {
+        i: digest
+        for i, (digest, _) in read_stale(
+            root or config.get("results_dir", "results"), outcome_path
+        ).items()
+        if digest
+    }
 
 
 def study_ids(config: Mapping) -> list[str]:
