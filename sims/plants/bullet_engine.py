@@ -165,6 +165,10 @@ class BulletArm:
         pb.setPhysicsEngineParameter(
             numNonContactInnerIterations=params.solver_inner_iterations, physicsClientId=cid
         )
+        if params.constraint_solver == "dantzig":  # their boxed LCP solved directly
+            pb.setPhysicsEngineParameter(
+                constraintSolverType=pb.CONSTRAINT_SOLVER_LCP_DANTZIG, physicsClientId=cid
+            )
         if extra_grip_mass_kg:
             grip_mass = pb.getDynamicsInfo(self.body, GRIP_LINK, physicsClientId=cid)[0]
             pb.changeDynamics(

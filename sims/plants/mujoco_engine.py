@@ -132,7 +132,7 @@ class MuJoCoArm:
     friction is their dofs' ``frictionloss``, the torques ``qfrc_applied``, the hand's force
     ``xfrc_applied`` at the grip's centre of mass (Bullet applies it at the grip's position at
     the period's start: they differ by the grip's motion within a period, a few µm).
-    ``solver_inner_iterations`` is Bullet's setting and is not read here."""
+    ``solver_inner_iterations`` and ``constraint_solver`` are Bullet's settings, not read here."""
 
     def __init__(self, params, extra_grip_mass_kg: float) -> None:
         self._mj = mujoco = require()

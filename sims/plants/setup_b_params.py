@@ -70,6 +70,7 @@ class SetupBParams:
     motor_peak_torque_nm: tuple[float, float, float]
     gravity_m_per_s2: float
     solver_inner_iterations: int
+    constraint_solver: str
     control_period_s: float
     physics_substeps: int
 

@@ -14,12 +14,13 @@ from sims.plants.setup_b import SetupB
 FRICTION_NM, TORQUE_NM = 20.0, 8.0
 
 
-def _drift_counts(iterations: int, substeps: int) -> list[float]:
+def _drift_counts(iterations: int, substeps: int, solver: str = "gauss_seidel") -> list[float]:
     """Each link's drift over 1 s (encoder counts) with the rotors driven inside the bounds."""
     cfg = load(
         None,
         [
             f"setup_b.plant.solver_inner_iterations={iterations}",
+            f"setup_b.plant.constraint_solver={solver}",
             f"setup_b.plant.physics_substeps={substeps}",
             "setup_b.plant.gravity_m_per_s2=0",
         ],
@@ -41,11 +42,21 @@ def _drift_counts(iterations: int, substeps: int) -> list[float]:
 
 
 @pytest.mark.parametrize("substeps", [4, 16])
-def test_a_stuck_arm_stays_stuck_with_the_configured_solver_iterations(substeps):
-    """Measured 2026-12-20: no drift at all from 20 iterations (15 leave 1e-4 count/s)."""
-    iterations = load()["setup_b"]["plant"]["solver_inner_iterations"]
+def test_a_stuck_arm_stays_stuck_with_the_configured_solver(substeps):
+    """Measured 2026-12-20: with Gauss-Seidel sweeps no drift at all from 20 iterations (15
+    leave 1e-4 count/s); the direct solve none at any."""
+    plant = load()["setup_b"]["plant"]
+    iterations, solver = plant["solver_inner_iterations"], plant["constraint_solver"]
     assert iterations >= 20
-    assert max(_drift_counts(iterations, substeps)) < 1e-3
+    assert max(_drift_counts(iterations, substeps, solver)) < 1e-3
+
+
+@pytest.mark.parametrize("iterations", [1, 10])
+def test_the_direct_solve_holds_a_stuck_arm_whatever_the_iterations(iterations):
+    """Bullet's Dantzig solve of the friction motors' boxed LCP is exact where the sweeps leave
+    a residual: the arm that 10 sweeps let creep 0.1 count/s (below) does not move (measured
+    2026-12-21: 2e-13 counts/s at 1, 10 and 50)."""
+    assert max(_drift_counts(iterations, 4, "dantzig")) < 1e-6
 
 
 def test_ten_solver_iterations_let_a_stuck_arm_creep_in_proportion_to_the_step():

@@ -431,6 +431,7 @@ properties:
           - motor_peak_torque_nm
           - gravity_m_per_s2
           - solver_inner_iterations
+          - constraint_solver
           - physics_substeps
         properties:
           reduction:
@@ -522,6 +523,14 @@ properties:
             minimum: 1
             maximum: 100
             default: 50
+          constraint_solver:
+            description: >
+              Bullet's solver of the constraints (the friction motors among them):
+              gauss_seidel, its sequential-impulse sweeps (numNonContactInnerIterations of
+              them), or dantzig, the boxed LCP solved directly
+              (CONSTRAINT_SOLVER_LCP_DANTZIG; the sweeps its fallback). MuJoCo reads neither.
+            enum: [gauss_seidel, dantzig]
+            default: gauss_seidel
           physics_substeps:
             description: PyBullet steps per control period (the drive springs are applied at each); at most 64 (chosen, as Setup A's).
             type: integer

@@ -1,4 +1,4 @@
-"""Snakemake script of rules convergence_batch, convergence_follow_up and convergence_confirmation."""
+"""Snakemake script of the convergence study's batch rules: first stage, follow-up, confirmation."""
 
 import sys
 
