@@ -46,7 +46,7 @@ def test_dry_run_of_the_convergence_study_is_consistent():
     assert counts["convergence_follow_up"] == str(len(more)) == str(28 + finer)
     assert counts["convergence_identify"] == str(2 * 5)
     fresh = confirmation_ids(load())  # seeds 32–63 at a step and its case's reference
-    assert counts["convergence_confirmation"] == str(len(fresh)) == str(2)
+    assert counts["convergence_confirmation"] == str(len(fresh)) == str(3)  # B's CD at 4, 8, 32
     assert counts["convergence_table"] == counts["convergence_figure"] == "1"
 
 
@@ -221,8 +221,9 @@ def test_an_edit_of_the_panels_config_regenerates_the_panel_alone(tmp_path):
 def test_an_edit_of_a_studys_code_regenerates_that_study_alone(tmp_path):
     """In a copy of the project with the committed outcomes, an edit of the convergence study's
     batch code makes its batches again and nothing of the other studies (those listed stale are
-    read as they are either way)."""
+    read as they are either way, so the batches made are those not listed)."""
     from sims.config import load
+    from sims.studies import stale_outcomes
     from sims.studies.convergence import batch_ids
 
     env = _copy_with_results(tmp_path)
@@ -232,6 +233,7 @@ def test_an_edit_of_a_studys_code_regenerates_that_study_alone(tmp_path):
     code.write_text(code.read_text() + "\n# an edit\n")
     after = _job_counts(*EVERY_TARGET, "--forceall", cwd=tmp_path, env=env)
     batches = sum(int(after.get(rule, 0)) for rule in CONVERGENCE_RULES)
-    assert batches == len(batch_ids(load()))
+    listed = stale_outcomes(load(), str(tmp_path / "results"))
+    assert batches == len([i for i in batch_ids(load()) if i not in listed])
     assert after["panel_outcome"] == "1" and after["engines_outcome"] == "1"
     assert "simulate_study" not in after and "guidelines_batch" not in after
