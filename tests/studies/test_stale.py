@@ -109,3 +109,11 @@ def test_listing_names_the_configuration_at_hand_and_replaces_a_line(tmp_path, c
     assert stale_outcomes(config, str(tmp_path)) == dict.fromkeys(listed, "at 4 substeps")
     digests = {i: json.loads(expected[i])["config_sha256"] for i in listed}
     assert stale_configs(config, str(tmp_path)) == digests
+
+
+def test_listing_without_a_reason_is_refused(capsys):
+    from workflow.code_sets import main
+
+    with pytest.raises(SystemExit):
+        main(["list", "panel/m07"])
+    assert "list: give --reason" in capsys.readouterr().err
