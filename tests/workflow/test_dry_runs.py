@@ -176,7 +176,8 @@ def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
     from collections import Counter
 
     from sims.config import load
-    from sims.studies import stale_outcomes
+    from sims.studies import outcome_path, stale_outcomes
+    from sims.studies.convergence import batch_ids
 
     env = _copy_with_results(tmp_path)
     extra = "convergence/A/sec5/NC/s2"
@@ -193,7 +194,10 @@ def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
     made = _job_counts(*targets, config=["regenerate=[stale]"], cwd=tmp_path, env=env)
     assert int(made["panel_outcome"]) == 1 + listed["panel"]  # member 0's and the listed
     batches = sum(int(made.get(rule, 0)) for rule in CONVERGENCE_RULES)
-    assert batches == listed["convergence"]
+    missing = [
+        i for i in batch_ids(load()) if not (tmp_path / "results" / outcome_path(i)).exists()
+    ]
+    assert batches == listed["convergence"] + len(missing)  # a batch not yet committed is made
     assert int(made.get("guidelines_batch", 0)) == listed["guidelines"]
 
 
