@@ -211,7 +211,7 @@ def unlist_stale(root: str | os.PathLike, ids: Iterable[str]) -> list[str]:
     ids = set(ids)
     kept, removed = [], []
     for line in path.read_text(encoding="utf-8").splitlines():
-        config_id = line.partition("#")[0].strip()
+        config_id = (line.partition("#")[0].split() or [""])[0]  # a config= digest may follow
         if config_id in ids:
             removed.append(config_id)
         else:

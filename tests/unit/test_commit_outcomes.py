@@ -62,3 +62,14 @@ def test_a_round_removes_a_made_again_outcome_from_the_stale_list(repo):
     assert kept == f"# made under an earlier model\n{STALE}  # still old\n"
     committed = set(_git("show", "--name-only", "--format=", "HEAD").split())
     assert "results/stale.txt" in committed
+
+
+def test_a_round_removes_a_line_that_names_its_configuration(repo):
+    """A line listed with the configuration at hand (``config=<sha256>``) goes too: on
+    2026-12-21 such lines stayed while their outcomes were made again and committed."""
+    digest = "0123456789abcdef" * 4
+    Path("results/stale.txt").write_text(
+        f"{CURRENT}  config={digest}  # the step\n{STALE}  config={digest}  # the step\n"
+    )
+    assert commit_round(Path("results")) == [CURRENT]
+    assert Path("results/stale.txt").read_text() == f"{STALE}  config={digest}  # the step\n"
