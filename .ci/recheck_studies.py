@@ -370,18 +370,12 @@ def main() -> None:
     else:
         print("studies: the guidelines' batches are not all committed: their tables not rechecked")
     batches = [i for i in study_ids(config) if i.startswith("convergence/")]
-    remade = [i for i in batches if i not in stale]
-    if not all((root / outcome_path(i)).is_file() for i in batches):
-        print("studies: the convergence batches are not all committed: their tables not rechecked")
-    elif remade and len(remade) < len(batches):
-        # the tables compare the batches with each other: a table of batches of two models
-        # (some listed stale, some made again) is no table of either, so it waits for the whole
-        print(
-            f"studies: {len(batches) - len(remade)} of the {len(batches)} convergence batches "
-            "are listed stale while the study is made again: their tables not rechecked"
-        )
-    else:
+    remade = [i for i in batches if i not in stale]  # the tables compare them: of one model
+    whole = all((root / outcome_path(i)).is_file() for i in batches)
+    if whole and len(remade) in (0, len(batches)):
         derived += [root / p for p in DERIVED_CONVERGENCE]
+    else:
+        print("studies: the convergence batches not all committed or of one model: no tables")
     for p, (same, worst, _) in _regenerate(derived, ["--allowed-rules", *DERIVED_RULES]).items():
         if not same:
             failed = True
