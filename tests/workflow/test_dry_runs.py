@@ -180,7 +180,13 @@ def test_the_outcomes_listed_stale_are_read_until_asked_for(tmp_path):
     from sims.studies.convergence import batch_ids
 
     env = _copy_with_results(tmp_path)
-    extra = "convergence/A/sec5/NC/s2"
+    before = stale_outcomes(load(), str(tmp_path / "results"))
+    # a batch not listed yet (one made again since the last model change), listed here
+    extra = next(
+        i
+        for i in batch_ids(load())
+        if i not in before and (tmp_path / "results" / outcome_path(i)).is_file()
+    )
     stale_list = tmp_path / "results" / "stale.txt"
     stale_list.write_text(stale_list.read_text() + f"{extra}  # a test\n")
     record = tmp_path / "results" / f"{extra}.csv.provenance"
