@@ -99,10 +99,14 @@ def test_fig3_staircase_step(params, engine):
 
 TRUTH = [f"setup_{s}.compensator.friction_source=truth" for s in "ab"]
 SMALL = ["experiment.n_cycles=2", *TRUTH]
+#: The run machinery's checks (a log's determinism, its topics, a failed write), none of which
+#: depends on the physics step: at 4 substeps, half the configured step's cost (chosen, to keep
+#: the default test run within its 90 s; the step's own checks run at the configured one).
+MACHINERY = [*SMALL, "setup_a.plant.physics_substeps=4"]
 
 
 def test_same_seed_identical_log_message_by_message(tmp_path, engine):
-    config = load(None, [*SMALL, f"engine={engine}"])
+    config = load(None, [*MACHINERY, f"engine={engine}"])
     a, b = tmp_path / "a.mcap", tmp_path / "b.mcap"
     run_to_file("A", "PD", 3, config, a, show_progress=False)
     run_to_file("A", "PD", 3, config, b, show_progress=False)
@@ -110,7 +114,7 @@ def test_same_seed_identical_log_message_by_message(tmp_path, engine):
 
 
 def test_other_seed_other_session():
-    config = load(None, SMALL)
+    config = load(None, MACHINERY)
     a = run("A", "NC", 0, config).topics["/force_sensor"]["force"]
     b = run("A", "NC", 1, config).topics["/force_sensor"]["force"]
     assert not np.array_equal(a, b)
@@ -118,7 +122,7 @@ def test_other_seed_other_session():
 
 def test_log_is_valid_mcap_with_every_topic(tmp_path):
     out = tmp_path / "run.mcap"
-    log = run_to_file("A", "C", 0, load(None, SMALL), out, show_progress=False)
+    log = run_to_file("A", "C", 0, load(None, MACHINERY), out, show_progress=False)
     n_ticks = len(log.time_s)
     with open(out, "rb") as f:
         reader = make_reader(f, validate_crcs=True)
@@ -177,7 +181,7 @@ def test_failed_write_leaves_no_file(tmp_path, monkeypatch):
 
     monkeypatch.setattr(sims.log.write, "encode", broken)
     with pytest.raises(RuntimeError):
-        run_to_file("A", "NC", 0, load(None, SMALL), tmp_path / "x.mcap", show_progress=False)
+        run_to_file("A", "NC", 0, load(None, MACHINERY), tmp_path / "x.mcap", show_progress=False)
     assert list(tmp_path.iterdir()) == []
 
 

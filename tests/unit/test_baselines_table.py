@@ -305,8 +305,9 @@ def test_a_members_outcome_carries_the_comparisons_and_a_missing_mean_as_null(tm
 
 @settings(max_examples=50, deadline=None)
 @given(
-    st.lists(st.floats(-50.0, 50.0).filter(lambda x: abs(x) > 1e-3), min_size=2, max_size=12),
-    st.lists(st.sampled_from(["", "CV", "PD", "PD CV"]), min_size=12, max_size=12),
+    # at most 9 members: with ties SciPy's exact test enumerates the 2^n signs (10x dearer at 12)
+    st.lists(st.floats(-50.0, 50.0).filter(lambda x: abs(x) > 1e-3), min_size=2, max_size=9),
+    st.lists(st.sampled_from(["", "CV", "PD", "PD CV"]), min_size=9, max_size=9),
     st.sampled_from([0.125, 0.5, 2.0, 8.0]),
 )
 def test_the_signed_rank_reads_only_ranks_and_stops(diffs, stops, scale):

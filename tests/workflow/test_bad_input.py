@@ -355,9 +355,32 @@ def test_an_interpreter_path_with_a_space_is_refused_in_one_line(tmp_path):
     assert len(errors) == 1 and "contains whitespace" in errors[0], done.stderr[-1500:]
 
 
+def test_values_typed_on_the_command_line_are_read_as_the_numbers_they_spell():
+    """What Snakemake's ``--config`` hands over (``seeds=[1]`` gives ``['1']``, a nested value
+    a string): numbers where they spell one, text keys and words left as typed."""
+    from sims.config import coerce_cli_values
+
+    typed = {
+        "seeds": ["1", " 2 "],
+        "results_dir": "7",
+        "hand": {"metronome_hz": "0.667", "lead_in_s": "-3"},
+        "cases": ["1"],
+        "engine": "mujoco",
+    }
+    assert coerce_cli_values(typed) == {
+        "seeds": [1, 2],
+        "results_dir": "7",
+        "hand": {"metronome_hz": 0.667, "lead_in_s": -3},
+        "cases": ["1"],
+        "engine": "mujoco",
+    }
+
+
+@pytest.mark.workflow
 def test_seeds_typed_on_the_command_line_are_accepted():
     """Snakemake passes ``--config seeds=[1]`` as strings; the workflow reads them as integers
-    (the paper target's DAG: the default target's adds the studies, 17 s, and nothing here)."""
+    (the paper target's DAG: the default target's adds the studies, 17 s, and nothing here).
+    Behind the workflow marker: it starts Snakemake (the default run's slowest test before)."""
     cmd = [
         sys.executable,
         "-m",
