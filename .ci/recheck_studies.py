@@ -6,31 +6,31 @@ Usage (from the repository root, after the paper-style run)::
     uv run python .ci/recheck_studies.py --budget-s 600
 
 The sample is drawn afresh on every commit (the seed is the commit's hash, so a run can be
-repeated) and sized to the budget by each study's measured cost (:func:`cost_s`); at least one
-configuration is always rechecked. Then the tables that read every outcome (the panel's, the
-claims table, the realism, engines and guidelines tables) are made again from the committed
-outcomes (the sampled ones put back) and compared too. Exit status 1 on any mismatch, naming the
-file and the command that regenerates it.
+repeated) and sized to the budget by each study's measured cost (:func:`cost_s`), in two rounds:
+a first of ``FIRST_SHARE`` of the budget, then the time left filled at the pace the first round
+took against its estimates (a slower machine or a dearer model recheck less, not past the
+budget); at least one configuration is always rechecked. Then the tables that read every
+outcome (the panel's, the claims table, the realism, engines and guidelines tables) are made
+again from the committed outcomes (the sampled ones put back) and compared too. Exit status 1 on
+any mismatch, naming the file and the command that regenerates it.
 
 Compared how. A sampled outcome made on this numerical platform (its ``.platform`` record,
 :mod:`sims.numerics`, equals this process's) must come back byte for byte. One made on another
 platform, or before outcomes recorded theirs, is compared as CSV or JSON with every text equal and
-every number within ``REL_TOL`` of the committed one (or ``ABS_TOL`` of it near zero), and a
-difference beyond that is printed, not failed: the same code gives other last bits on another
-processor (2026-12-17, the committed outcomes of earlier sessions' machine against an AMD EPYC
-one: up to 3e-8 relative in a paired p-value, 1e-14 in a peak force), and a chaotic session turns
-them into other peaks (the guidelines batch m04/B_alpha_H: a later peak 7 % apart), so only a
-regeneration on the platform at hand can be held to the code. The tables made from the outcomes
-are analysis, not simulation, and are compared within the tolerances whatever the platform.
+every number within ``REL_TOL`` of the committed one (or ``ABS_TOL`` of it near zero: both in
+.ci/compare_outcomes.py), and a difference beyond that is printed, not failed: the same code gives
+other last bits on another processor (2026-12-17, the committed outcomes of earlier sessions'
+machine against an AMD EPYC one: up to 3e-8 relative in a paired p-value, 1e-14 in a peak force),
+and a chaotic session turns them into other peaks (the guidelines batch m04/B_alpha_H: a later peak
+7 % apart), so only a regeneration on the platform at hand can be held to the code. The tables made
+from the outcomes are analysis, not simulation, and are compared within the tolerances whatever the
+platform.
 """
 
 from __future__ import annotations
 
 import argparse
-import csv
 import filecmp
-import json
-import math
 import os
 import shutil
 import subprocess
@@ -40,6 +40,8 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the workflow's own modules
+
+from compare_outcomes import difference  # .ci/, beside this script
 
 from sims.config import load
 from sims.numerics import SUFFIX, platform, recorded
@@ -54,14 +56,20 @@ from sims.studies.guidelines import SWEEPS, batch_points
 from workflow.code_sets import stale_records
 
 #: Job-seconds of one panel member's, realism variant's or engines configuration on this kind of
-#: machine (measured: panel member 3 regenerated alone, 189 s user + 9 s system; an engines
-#: configuration is the reference's sessions on one seed, on MuJoCo cheaper), to size the sample.
-CONFIGURATION_S = 200.0
+#: machine (measured: panel member 3 regenerated alone, 189 s user + 9 s system, then × 1.15, the
+#: paper-style run's cost at Setup A's 8 substeps against 4; an engines configuration is the
+#: reference's sessions on one seed, on MuJoCo cheaper), to size the sample.
+CONFIGURATION_S = 230.0
 #: A session's cost per simulated second (s/s), Setup A and B (sims.bench: 3.25 s for A's
-#: 91.5 s session, 16.65 s for B's 181.5 s), and a batch's fixed cost (its process, the
+#: 91.5 s session at 4 substeps, × 1.80 at its configured 8, the paired ratio of
+#: docs/performance.md; 16.65 s for B's 181.5 s), and a batch's fixed cost (its process, the
 #: member's identification), for the guidelines' batches.
-SESSION_S_PER_S = {"A": 0.036, "B": 0.092}
+SESSION_S_PER_S = {"A": 0.065, "B": 0.092}
 BATCH_FIXED_S = 15.0
+#: The first round's share of the budget by these estimates; the second fills the time left at
+#: the first's measured pace (chosen: CI's 2026-12-21 run took about twice the estimates on a
+#: slower day, so a first round of a third could not pass the budget by itself).
+FIRST_SHARE = 0.3
 #: The tables made from every outcome: rechecked after the sample, on every run.
 DERIVED = [
     "tables/panel_members.csv",
@@ -107,9 +115,6 @@ DERIVED_RULES = [
     "guidelines_table",
     "convergence_table",
 ]
-#: The comparison's tolerances (chosen: 30 times the largest difference another processor gave, see
-#: the module's docstring, and a millionth of any value: no verdict, table cell or figure moves so).
-REL_TOL, ABS_TOL = 1e-6, 1e-12
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]  # then the targets, then OPTIONS
 OPTIONS = ["--cores", "all", "--quiet", "rules"]  # (--quiet takes every word after it)
 
@@ -180,71 +185,11 @@ def _commit_seed() -> int:
     return int(head.stdout.strip()[:15], 16)
 
 
-def _cells(path: Path) -> list:
-    """A CSV's rows or a JSON's leaves, in order, numbers as floats."""
-    if path.suffix == ".json":
-        out = []
-
-        def walk(node):
-            if isinstance(node, dict):
-                for k in sorted(node):
-                    out.append(k)
-                    walk(node[k])
-            elif isinstance(node, list):
-                out.append(len(node))
-                for v in node:
-                    walk(v)
-            else:
-                out.append(
-                    float(node)
-                    if isinstance(node, int | float) and node is not True and node is not False
-                    else node
-                )
-
-        walk(json.loads(path.read_text(encoding="utf-8")))
-        return out
-    with open(path, encoding="utf-8", newline="") as f:
-        rows = list(csv.reader(f))
-    return [len(rows)] + [c for row in rows for c in [len(row), *row]]
-
-
-def _number(x):
-    if isinstance(x, float):
-        return x
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        return None
-
-
-def _difference(committed: Path, made: Path) -> tuple[bool, float]:
-    """(same, the largest relative difference of a number): text equal, numbers within the
-    tolerances; (True, 0) for the same bytes, (False, inf) for what cannot be compared so."""
-    if filecmp.cmp(committed, made, False):
-        return True, 0.0
-    if made.suffix not in (".csv", ".json"):
-        return False, math.inf
-    a, b = _cells(committed), _cells(made)
-    if len(a) != len(b):
-        return False, math.inf
-    worst = 0.0
-    for x, y in zip(a, b, strict=True):
-        nx, ny = _number(x), _number(y)
-        if nx is None or ny is None or not (math.isfinite(nx) and math.isfinite(ny)):
-            if x != y and not (nx is not None and ny is not None and nx == ny):
-                return False, math.inf
-            continue
-        if not math.isclose(nx, ny, rel_tol=REL_TOL, abs_tol=ABS_TOL):
-            return False, abs(nx - ny) / max(abs(nx), ABS_TOL)
-        if nx != ny:
-            worst = max(worst, abs(nx - ny) / max(abs(nx), ABS_TOL))
-    return True, worst
-
-
 def _regenerate(paths: list[Path], extra: list[str]) -> dict[Path, tuple[bool, float, bool]]:
     """Move the committed ``paths`` (and their platform records) aside, make them again, compare
-    (:func:`_difference`; ``exact``: the same bytes), then put the committed files back, so that
-    the tables made next read the committed outcomes: {path: (same, largest difference, exact)}."""
+    (``compare_outcomes.difference``; ``exact``: the same bytes), then put the committed files
+    back, so that the tables made next read the committed outcomes: {path: (same, largest
+    difference, exact)}."""
     aside = Path(tempfile.mkdtemp(prefix="committed-"))
     for k, p in enumerate(paths):
         shutil.copy2(p, aside / str(k))
@@ -255,7 +200,7 @@ def _regenerate(paths: list[Path], extra: list[str]) -> dict[Path, tuple[bool, f
         sys.exit(1)
     compared = {}
     for k, p in enumerate(paths):
-        same, worst = _difference(aside / str(k), p)
+        same, worst = difference(aside / str(k), p)
         compared[p] = (same, worst, filecmp.cmp(aside / str(k), p, False))
         shutil.copy2(aside / str(k), p)
         # dated now, not as committed: older than the inputs just regenerated, the committed file
@@ -316,8 +261,8 @@ def main() -> None:
     unknown = sorted(set(args.include) - set(ids))
     if unknown:
         parser.error(f"--include {unknown[0]}: not a committed configuration (e.g. {ids[0]})")
-    chosen = sample(ids, _commit_seed(), args.budget_s * cores, costs)
-    chosen += [i for i in args.include if i not in chosen]
+    first = sample(ids, _commit_seed(), args.budget_s * cores * FIRST_SHARE, costs)
+    first += [i for i in args.include if i not in first]
     runs, share = coverage_by_sampling(ids, args.budget_s * cores, costs)
     by_study = {}
     for i, p in share.items():
@@ -327,17 +272,36 @@ def main() -> None:
         for study, ps in by_study.items()
     )
     print(
-        f"studies: rechecking {len(chosen)} of {len(ids)} committed configurations "
-        f"({', '.join(chosen)}); at this budget every one is rechecked after {runs:.1f} runs "
-        f"on average ({shares}; sims.studies.coverage_by_sampling)"
+        f"studies: {len(ids)} committed configurations; at this budget every one is rechecked "
+        f"after about {runs:.1f} runs ({shares}; sims.studies.coverage_by_sampling, at the "
+        "estimated costs)"
     )
     here = platform()
-    outcomes = [root / outcome_path(i) for i in chosen]
-    records = {p: recorded(str(p)) for p in outcomes}
     start = time.perf_counter()
-    compared = _regenerate(outcomes, [])
-    _restore_records(records)
-    print(f"studies: the sample took {time.perf_counter() - start:.0f} s")
+    chosen, compared, records = [], {}, {}
+    for round_ids in (first, None):
+        if round_ids is None:  # the rest of the budget, at the first round's measured pace
+            estimated = sum(costs[i] for i in chosen) / cores
+            pace = max(time.perf_counter() - start, 1.0) / max(estimated, 1.0)
+            left_s = args.budget_s - (time.perf_counter() - start)
+            fit = left_s * cores / pace  # job-seconds at the estimates' scale
+            rest = [i for i in ids if i not in chosen and costs[i] <= fit]
+            round_ids = sample(rest, _commit_seed(), fit, costs) if rest else []
+            print(f"studies: the first round took {pace:.2f}x its estimate; {len(round_ids)} more")
+        if not round_ids:
+            continue
+        print(f"studies: rechecking {', '.join(round_ids)}")
+        outcomes = [root / outcome_path(i) for i in round_ids]
+        made = {p: recorded(str(p)) for p in outcomes}
+        compared |= _regenerate(outcomes, [])
+        _restore_records(made)
+        chosen += round_ids
+        records |= made
+    print(
+        f"studies: the sample, {len(chosen)} of {len(ids)} configurations, took "
+        f"{time.perf_counter() - start:.0f} s"
+    )
+    outcomes = [root / outcome_path(i) for i in chosen]
     failed = False
     for i, p in zip(chosen, outcomes, strict=True):
         same, worst, exact = compared[p]
