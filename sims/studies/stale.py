@@ -15,14 +15,15 @@ __all__ = ["read_stale"]
 def read_stale(root: str, outcome_path: Callable[[str], str]) -> dict[str, tuple[str | None, str]]:
     """{id: (listed configuration digest or None, reason)} of :data:`STALE_FILE` under ``root``
     (empty without one). A line naming no committed outcome (``outcome_path``: an id's path
-    under the root), or with anything but ``config=<sha256>`` after its id, is an error naming
-    the line."""
+    under the root), with anything but ``config=<sha256>`` after its id, or naming an id a line
+    above it names, is an error naming the line."""
     from pathlib import Path
 
     path = Path(root) / STALE_FILE
     if not path.is_file():
         return {}
     out: dict[str, tuple[str | None, str]] = {}
+    lines: dict[str, int] = {}
     for n, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
         head, _, reason = (part.strip() for part in line.partition("#"))
         if not head:
@@ -48,7 +49,13 @@ def read_stale(root: str, outcome_path: Callable[[str], str]) -> dict[str, tuple
                 f"{path}, line {n}: {config_id!r} names no committed outcome under {root} (e.g. "
                 "panel/m07); each line is a study configuration's id, then an optional # reason"
             )
+        if config_id in out:  # which of the two would be meant is not for the reader to guess
+            raise UserError(
+                f"{path}, line {n}: {config_id!r} is listed on line {lines[config_id]} already; "
+                "each outcome once (python -m workflow.code_sets list replaces its line)"
+            )
         out[config_id] = (digest, reason)
+        lines[config_id] = n
     return out
 
 

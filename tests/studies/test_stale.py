@@ -88,6 +88,18 @@ def test_anything_else_after_a_stale_id_is_refused_naming_the_line(tmp_path, con
         stale_outcomes(config, str(tmp_path))
 
 
+def test_an_id_listed_twice_is_refused_naming_both_lines(tmp_path, config):
+    """Stop 54's workflow test appended a second line for a listed batch, and the later line had
+    silently won."""
+    _outcomes(tmp_path, "panel/m18", "panel/m19")
+    digest = "ab" * 32
+    (tmp_path / "stale.txt").write_text(
+        f"panel/m18 config={digest}  # at 4 substeps\npanel/m19\npanel/m18  # again\n"
+    )
+    with pytest.raises(UserError, match="line 3: 'panel/m18' is listed on line 1 already"):
+        stale_outcomes(config, str(tmp_path))
+
+
 def test_listing_names_the_configuration_at_hand_and_replaces_a_line(tmp_path, config):
     """workflow.code_sets.list_stale: the outcomes not current are listed with the digest of
     the configuration they are expected under; a current one is not, an earlier line of a
