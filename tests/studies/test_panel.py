@@ -2,6 +2,7 @@
 the panel's statistics on data whose answer is known."""
 
 import copy
+import functools
 import json
 import math
 
@@ -63,7 +64,13 @@ def test_draws_are_reproducible_within_their_ranges_and_change_with_the_seed(con
 
 
 REFERENCE = load()
-REFERENCE_MEMBER = P.draw_members(REFERENCE)[0]
+
+
+@functools.cache
+def reference_member() -> dict:
+    """Member 0 of the default panel, drawn once and only where a test asks (not at collection,
+    which every pytest-xdist worker repeats: 1 s a worker)."""
+    return P.draw_members(REFERENCE)[0]
 
 
 # 8 examples: each draw optimises a Latin hypercube (about 1 s); the ranges are held by
@@ -74,7 +81,7 @@ def test_any_panel_draws_inside_the_ranges_with_member_0_the_reference(seed, mem
     config = copy.deepcopy(REFERENCE)
     config["panel"].update(seed=seed, members=members)
     drawn = P.draw_members(config)
-    assert len(drawn) == members and drawn[0] == REFERENCE_MEMBER
+    assert len(drawn) == members and drawn[0] == reference_member()
     ranges = config["panel"]["parameters"]
     for member in drawn[1:]:
         for name, value in member.items():
