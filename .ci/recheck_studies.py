@@ -139,9 +139,10 @@ def _batch_cost_s(config: dict, config_id: str) -> float:
 
 
 def _convergence_cost_s(config: dict, config_id: str) -> float:
-    """A convergence batch's job-seconds: its seeds' simulated time × the setup's cost at the
-    configured step, scaled by its number of substeps (the physics steps dominate: measured,
-    Setup B's short sessions at 4, 8, 16 and 32 substeps cost 1.1 × this estimate in all)."""
+    """A convergence batch's job-seconds: a job's fixed cost, then its seeds' simulated time ×
+    the setup's cost at the configured step, scaled by its number of substeps (the physics steps
+    dominate: measured, Setup B's short sessions at 4, 8, 16 and 32 substeps cost 1.1 × this
+    estimate in all)."""
     from sims.studies.convergence import IDENTIFY, batch_seeds, parse_id
 
     setup, experiment, _, substeps = parse_id(config_id)
@@ -155,7 +156,8 @@ def _convergence_cost_s(config: dict, config_id: str) -> float:
         simulated = config["hand"]["lead_in_s"] + sec6["n_movements"] * sec6["movement_period_s"]
     scale = substeps / config[f"setup_{setup.lower()}"]["plant"]["physics_substeps"]
     seeds = len(batch_seeds(config, config_id))  # a follow-up's seeds past the first stage's
-    return seeds * simulated * SESSION_S_PER_S[setup] * scale
+    # its own job too (measured 2026-12-21: A/sec5/CD/s2, estimated 3 s, took 23 s)
+    return BATCH_FIXED_S + seeds * simulated * SESSION_S_PER_S[setup] * scale
 
 
 def _baselines_cost_s(config: dict) -> float:
