@@ -188,26 +188,31 @@ def _commit_seed() -> int:
 
 
 def _regenerate(paths: list[Path], extra: list[str]) -> dict[Path, tuple[bool, float, bool]]:
-    """Move the committed ``paths`` (and their platform records) aside, make them again, compare
-    (``compare_outcomes.difference``; ``exact``: the same bytes), then put the committed files
-    back, so that the tables made next read the committed outcomes: {path: (same, largest
-    difference, exact)}."""
-    aside = Path(tempfile.mkdtemp(prefix="committed-"))
-    for k, p in enumerate(paths):
-        shutil.copy2(p, aside / str(k))
-        p.unlink()
-    done = subprocess.run([*SNAKEMAKE, *map(str, paths), *extra, *OPTIONS], check=False)
-    if done.returncode != 0:
-        print(f"FAILED: the workflow exited {done.returncode}", file=sys.stderr)
-        sys.exit(1)
+    """Move the committed ``paths`` aside, make them again, compare (``difference``; ``exact``:
+    the same bytes), then put the committed files back whatever the workflow met, so that the
+    tables made next read the committed outcomes: {path: (same, largest difference, exact)}."""
     compared = {}
-    for k, p in enumerate(paths):
-        same, worst = difference(aside / str(k), p)
-        compared[p] = (same, worst, filecmp.cmp(aside / str(k), p, False))
-        shutil.copy2(aside / str(k), p)
-        # dated now, not as committed: older than the inputs just regenerated, the committed file
-        # would be made again by the next step's rules (a member's outcome from its new tables)
-        os.utime(p)
+    with tempfile.TemporaryDirectory(prefix="committed-") as tmp:
+        aside = Path(tmp)
+        for k, p in enumerate(paths):
+            shutil.copy2(p, aside / str(k))
+        try:
+            for p in paths:
+                p.unlink()
+            done = subprocess.run([*SNAKEMAKE, *map(str, paths), *extra, *OPTIONS], check=False)
+            if done.returncode != 0:
+                print(f"FAILED: the workflow exited {done.returncode}", file=sys.stderr)
+                sys.exit(1)
+            for k, p in enumerate(paths):
+                same, worst = difference(aside / str(k), p)
+                compared[p] = (same, worst, filecmp.cmp(aside / str(k), p, False))
+        finally:
+            for k, p in enumerate(paths):
+                shutil.copy2(aside / str(k), p)
+                # dated now, not as committed: older than the inputs just regenerated, the
+                # committed file would be made again by the next step's rules (a member's
+                # outcome from its new tables)
+                os.utime(p)
     return compared
 
 
@@ -295,8 +300,10 @@ def main() -> None:
         print(f"studies: rechecking {', '.join(round_ids)}")
         outcomes = [root / outcome_path(i) for i in round_ids]
         made = {p: recorded(str(p)) for p in outcomes}
-        compared |= _regenerate(outcomes, [])
-        _restore_records(made)
+        try:
+            compared |= _regenerate(outcomes, [])
+        finally:
+            _restore_records(made)
         chosen += round_ids
         records |= made
     print(
