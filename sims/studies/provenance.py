@@ -16,7 +16,8 @@ too while its configuration is the one at hand (:func:`same_config`), or the one
 stays minutes, and is named as stale at the run's start. An outcome whose
 record differs (the code or config changed) and is not listed, is missing, or is asked for with
 the config key ``regenerate`` (:func:`requested`; ``stale`` asks for the listed ones) is made again
-by its rules, which write its record anew.
+by its rules, which write its record anew; one a rule may make whose record is not the one at
+hand is dated back first (:func:`outdate`), as Snakemake's metadata may say otherwise.
 
 The digests are of inputs, as Snakemake's own rerun triggers are; what a study's code set holds
 is the workflow's (``workflow/code_sets.py``, ``STUDY_CODE``).
@@ -40,6 +41,7 @@ __all__ = [
     "STUDY_NAMES",
     "current",
     "inputs",
+    "outdate",
     "read_record",
     "readable_as_listed",
     "record",
@@ -131,6 +133,18 @@ def current(path: str | Path, expected: str) -> bool:
     """True when the outcome ``path`` exists and its record is ``expected`` (:func:`record` of
     the code and config at hand)."""
     return Path(path).is_file() and read_record(path) == expected
+
+
+def outdate(path: str | Path, expected: str) -> bool:
+    """Date the outcome ``path`` to the epoch when it exists and its record is not ``expected``,
+    so that Snakemake makes it again whatever its metadata says: a file checked out from an
+    older commit after a run had made it anew is dated now, and by the metadata made with the
+    parameters at hand. The content is untouched. True when it dated it."""
+    p = Path(path)
+    if not p.is_file() or read_record(p) == expected:
+        return False
+    os.utime(p, (0, 0))
+    return True
 
 
 def same_config(path: str | Path, expected: str) -> bool:

@@ -2,6 +2,7 @@
 current, and what the config key ``regenerate`` may name."""
 
 import json
+import os
 
 import pytest
 from hypothesis import given
@@ -13,6 +14,7 @@ from sims.studies.provenance import (
     NOT_A_RUN,
     current,
     inputs,
+    outdate,
     record,
     requested,
     sha256_of,
@@ -43,6 +45,19 @@ def test_an_outcome_is_current_only_with_its_record(tmp_path):
     assert not current(outcome, record("c0dE", {"id": "panel/m01", "run": {"seeds": [0]}}))
     assert not current(outcome, record("c0de", {"id": "panel/m01", "run": {"seeds": [1]}}))
     assert json.loads(expected)["code_sha256"] == "c0de"
+
+
+def test_an_outcome_not_of_the_record_at_hand_is_dated_back_untouched(tmp_path):
+    outcome = tmp_path / "s4.csv"
+    expected = record("c0de", {"id": "convergence/B/sec5/CD/s4"})
+    assert not outdate(outcome, expected)  # nothing to date
+    outcome.write_text("rows\n")
+    os.utime(outcome, (5, 5))
+    (tmp_path / "s4.csv.provenance").write_text(expected)
+    assert not outdate(outcome, expected) and outcome.stat().st_mtime == 5  # current: left
+    (tmp_path / "s4.csv.provenance").write_text(record("01d", {"id": "convergence/B/sec5/CD/s4"}))
+    assert outdate(outcome, expected) and outcome.stat().st_mtime == 0
+    assert outcome.read_text() == "rows\n"
 
 
 def test_a_members_inputs_are_its_run_and_not_the_studies_settings():

@@ -321,6 +321,28 @@ def test_a_damaged_log_is_simulated_again_by_the_next_run(smoke_work):
 
 
 @workflow
+def test_an_outcome_not_of_its_record_is_made_again_whatever_the_metadata_says(smoke_work):
+    """A convergence batch's record replaced by another's, as checking out an older commit does
+    after a run made the batch anew (Snakemake's metadata then says it is made, and the file is
+    dated now): the next run makes it again (before, the study's table read the older rows)."""
+    smoke, run, env = smoke_work
+    outcome = run / "results-smoke" / "convergence" / "B" / "sec5" / "NC" / "s2.csv"
+    record = Path(f"{outcome}.provenance")
+    kept, dated = record.read_text(), outcome.stat()
+    made = json.loads(kept)
+    record.write_text(json.dumps({**made, "code_sha256": "0" * 64}, indent=1) + "\n")
+    cmd = [*smoke[:3], "convergence", *smoke[3:], "-n"]
+    try:
+        done = subprocess.run(cmd, cwd=run, env=env, capture_output=True, text=True)
+    finally:
+        record.write_text(kept)
+        os.utime(outcome, ns=(dated.st_atime_ns, dated.st_mtime_ns))
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert "rule convergence_batch:" in done.stdout
+    assert "results-smoke/convergence/B/sec5/NC/s2.csv" in done.stdout
+
+
+@workflow
 def test_a_code_edit_schedules_the_jobs_that_depend_on_it(smoke_work):
     """Package code is an input of its rules: after an edit the default command reruns what
     depends on it, and nothing else (results follow the code)."""

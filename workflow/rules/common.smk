@@ -112,6 +112,14 @@ TAKEN = {
         )
     )
 }
+#: The others a rule may make whose file is not of the record at hand, dated to the epoch so that
+#: Snakemake makes them whatever its metadata says (provenance.outdate; an older commit's file
+#: checked out after a run had made it anew: its metadata is today's, its date too).
+OUTDATED = {
+    i
+    for i, expected in RECORDS.items()
+    if i not in TAKEN and provenance.outdate(f"{RESULTS}/{outcome_path(i)}", expected)
+}
 if TAKEN & STALE:
     print(
         f"{len(TAKEN & STALE)} study outcomes are read as committed though made under an earlier "
