@@ -207,8 +207,9 @@ def check_convergence(config: Mapping) -> None:
 
 
 def _check_confirmations(c: Mapping) -> None:
-    """Refuse a confirmation of a case and step the second stage did not measure, or one whose
-    seeds are not fresh."""
+    """Refuse a confirmation of a case and step the second stage did not measure (a follow-up,
+    or the study's finest step of a followed-up case with a finer reference: its seeds are the
+    follow-ups' and it is compared with the finer step), or one whose seeds are not fresh."""
     confirmations = c.get("confirmations", [])
     if not confirmations:
         return
@@ -218,10 +219,18 @@ def _check_confirmations(c: Mapping) -> None:
             f"convergence.confirm_seeds = {n!r} is not allowed with confirmations: it must exceed "
             f"convergence.follow_up_seeds ({fresh}), the confirmations running the seeds between"
         )
+    follow_ups = c.get("follow_ups", [])
+    followed = {e.rsplit("/", 1)[0] for e in follow_ups}
+    finer = [e.rsplit("/", 1)[0] for e in c.get("finer", [])]
+    measured = [
+        *follow_ups,
+        *(f"{case}/{max(c['substeps'])}" for case in finer if case in followed),
+    ]
     for entry in confirmations:
-        if entry not in c.get("follow_ups", []):
+        if entry not in measured:
             raise ConfigError(
                 f"convergence.confirmations: {entry!r} is not allowed: it must be one of "
-                "convergence.follow_ups (a disagreement the second stage measured is confirmed, "
-                f"on fresh seeds): {', '.join(c.get('follow_ups', [])) or 'none'}"
+                "convergence.follow_ups or the finest step of such a case of convergence.finer "
+                "(a disagreement the second stage measured is confirmed, on fresh seeds): "
+                f"{', '.join(measured) or 'none'}"
             )

@@ -214,6 +214,7 @@ def test_a_finer_step_runs_seeds_0_to_n_and_becomes_the_cases_reference(config):
     statistics are compared with 64, the other cases' with 32."""
     cfg = copy.deepcopy(config)
     cfg["convergence"] |= {"seeds": 8, "follow_up_seeds": 32, "finer": ["A/sec6/alpha_H/64"]}
+    cfg["convergence"]["confirmations"] = []  # the default ones name other finer cases
     check_convergence(cfg)
     assert finer_ids(cfg) == [
         "convergence/A/sec6/alpha_H/s64",

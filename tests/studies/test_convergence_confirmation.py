@@ -7,7 +7,7 @@ import pandas as pd
 import pytest
 
 from analysis.studies.convergence.tables import step_table
-from sims.config import load
+from sims.config import ConfigError, load
 from sims.studies.convergence import (
     batch_ids,
     batch_seeds,
@@ -39,6 +39,23 @@ def test_a_confirmation_runs_fresh_seeds_at_its_step_and_the_cases_reference(con
     assert batch_seeds(cfg, "convergence/B/sec5/CD/s8-c64") == range(32, 64)
     assert parse_id("convergence/B/sec5/CD/s8-c64") == ("B", "sec5", "CD", 8)
     assert set(confirmation_ids(cfg)) <= set(batch_ids(cfg))
+
+
+def test_the_finest_step_of_a_case_with_a_finer_reference_may_be_confirmed(config):
+    """32 substeps is a case's screened step, not its reference, where the case runs at 64 too:
+    a disagreement there is confirmed as any other (its seeds 0–31 made for a follow-up)."""
+    cfg = copy.deepcopy(config)
+    cfg["convergence"] |= {"seeds": 8, "follow_up_seeds": 32, "confirm_seeds": 64}
+    cfg["convergence"] |= {"follow_ups": ["A/sec6/alpha_N/16"], "finer": ["A/sec6/alpha_N/64"]}
+    cfg["convergence"] |= {"confirmations": ["A/sec6/alpha_N/32"], "substeps": [4, 8, 16, 32]}
+    check_convergence(cfg)
+    assert confirmation_ids(cfg) == [
+        "convergence/A/sec6/alpha_N/s32-c64",
+        "convergence/A/sec6/alpha_N/s64-c64",
+    ]
+    cfg["convergence"]["follow_ups"] = []  # 32 then has the screen's 8 seeds only: refused
+    with pytest.raises(ConfigError, match=r"convergence\.confirmations: 'A/sec6/alpha_N/32'"):
+        check_convergence(cfg)
 
 
 def _two_step_sessions(shift: dict[tuple[int, bool], float], seeds: int = 64) -> pd.DataFrame:

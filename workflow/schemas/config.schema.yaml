@@ -687,7 +687,8 @@ properties:
         default: []
       confirmations:
         description: >
-          The third stage: cases and steps of follow_ups whose disagreement is tested again on
+          The third stage: cases and steps of follow_ups (or the finest step of substeps of such
+          a case of finer, compared with its finer step) whose disagreement is tested again on
           fresh seeds follow_up_seeds … confirm_seeds − 1, at the step and at the case's
           reference, each "<setup>/<experiment>/<case>/<substeps>" (e.g. "B/sec5/CD/8"); a
           disagreement stands only where the fresh seeds' interval excludes the reference on
