@@ -43,10 +43,12 @@ def test_dry_run_of_the_convergence_study_is_consistent():
     sessions = [i for i in ids if "/identify/" not in i and i not in more and "-c" not in i]
     finer = len(load()["convergence"]["finer"])  # each a first batch (seeds 0–7) and a "-n" one
     assert counts["convergence_batch"] == str(len(sessions)) == str(2 * 5 * 8 + finer)
-    assert counts["convergence_follow_up"] == str(len(more)) == str(28 + finer)
+    # 29 follow-ups and their cases' finest steps (A's CD at 16 added on 2026-12-22)
+    assert counts["convergence_follow_up"] == str(len(more)) == str(29 + finer)
     assert counts["convergence_identify"] == str(2 * 5)
     fresh = confirmation_ids(load())  # seeds 32–63 at a step and its case's reference
-    assert counts["convergence_confirmation"] == str(len(fresh)) == str(3)  # B's CD at 4, 8, 32
+    # B's CD at 4, 8 and 32; A's CD at 8 and 32; A's alpha_N at 32 and its reference 64
+    assert counts["convergence_confirmation"] == str(len(fresh)) == str(7)
     assert counts["convergence_table"] == counts["convergence_figure"] == "1"
 
 
