@@ -69,7 +69,7 @@ setup_a:
     viscous_friction_n_s_per_m: 50.0     # [chosen] Φ(v) = c v, straight as Fig. 4(a); 15 N at the hand's 0.3 m/s peak speed
     actuation_delay_ticks: 1             # [chosen] a servo amplifier and bus apply tick k's command from tick k + 1
     motor_peak_torque_nm: 1.91           # [datasheet] Yaskawa Σ-II 200 W servomotors (SGMAH-02A, SGMPH-02A) with their SERVOPACK: instantaneous peak torque 1.91 N m (rated 0.637); 600 N at the screw through the 20 mm lead: the actuator delivers no more
-    physics_substeps: 8                  # [chosen] 0.125 ms PyBullet steps: the coarsest step at which every statistic of the convergence study agrees with the finest and every finer step agrees too (results/tables/convergence_steps.csv, 2026-12-21, with the compensator's exact hold); at 4, P's −x peak is 0.15 N high (first order, over the 0.1 N tolerance) and algFC2's hold velocity 2.4 % low (docs/model.md, "The physics step")
+    physics_substeps: 8                  # [chosen] 0.125 ms PyBullet steps: the coarsest step at which every statistic of the convergence study agrees with the finest and every finer step agrees too (results/tables/convergence_steps.csv, 2026-12-21, with the compensator's exact hold); at 4, P's −x peak is 0.15 N high (first order, over the 0.1 N tolerance) and algFC2's hold velocity 2.4 % low (docs/model.md, "The physics step"; the study made again at this step (2026-12-22) refuses it — CD's +x peak 6.5 N high, confirmed on fresh seeds — and picks 16, the step A moves to next)
   compensator:
     stiffness_n_per_m: 1.2e+6             # K, Sec. 5.1
     alpha_per_s: 20.0                    # α, Sec. 5.1
